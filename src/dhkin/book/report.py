@@ -3,15 +3,16 @@
 :func:`arm_report` is what the book's "analyse your own arm" chapter runs: give it a robot
 file (a shipped name or a path) and display what it yields, in order: the robot's
 description and DH table, a 3D view with a joint slider, the factored determinant, the
-singularity classes with their solutions, the numeric checks with a 3D drawing of each class,
-and the determinant surface over joints 2 and 3 with its exact zero curves.
+singularity classes with their solutions, the numeric checks with one 3D view that steps
+through a checked configuration of each class, and a map of the determinant over two joints
+with its exact zero curves (2D: only two 3D scenes per arm, so that a page with several arms
+stays within a browser's WebGL contexts).
 
 Joint angles are radians inside, degrees in what is shown (always labelled).
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -22,11 +23,11 @@ from IPython.display import Markdown
 from ..robot import Robot, load_robot
 from ..singularities import SingularityAnalysis, analyse
 from ..singularities.parameters import abbreviated, with_symbolic_parameters
-from ..viz import arm_figure, arm_slider_figure, determinant_surface_figure
+from ..viz import arm_slider_figure, configurations_figure, determinant_map_figure
 from ..zerosets import zero_curves
 from .tables import dh_table
 
-__all__ = ["arm_report", "surface_angles"]
+__all__ = ["arm_report", "surface_angles", "determinant_unit"]
 
 
 def surface_angles(robot: Robot, analysis: SingularityAnalysis) -> tuple[str, str, dict]:
@@ -119,16 +120,40 @@ def arm_report(robot_file: str | Path | Robot) -> Iterator[object]:
                     f"| ${sp.latex(factor.expression)}$ | {factor.kind} | "
                     f"{factor.description} | {solutions} | - | - |")
     yield Markdown("\n".join(rows))
-    for factor in analysis.factors:
-        if factor.verification is None:
-            continue
-        q = np.deg2rad(factor.verification.configuration_deg)
-        shown = ", ".join(f"{math.degrees(v):.1f}" for v in q)
-        yield arm_figure(robot, q, title=f"{factor.kind} singularity: q = ({shown}) deg",
-                         height=420)
+    # One 3D scene for all the checked configurations (a page keeps about 16 WebGL contexts)
+    checked = [(f"{factor.kind}: q = ("
+                + ", ".join(f"{v:.1f}" for v in factor.verification.configuration_deg) + ") deg",
+                np.deg2rad(factor.verification.configuration_deg))
+               for factor in analysis.factors if factor.verification is not None]
+    if checked:
+        yield configurations_figure(robot, checked, height=480, prefix="singular: ",
+                                    title=f"{robot.name}: one checked configuration of each "
+                                          "singular factor")
     x, y, fixed = surface_angles(robot, analysis)
     curves = zero_curves(robot, analysis.factors, x, y, fixed_deg=fixed)
     fixed_text = ", ".join(f"{k} = {v:g}°" for k, v in fixed.items()) or "none"
-    yield determinant_surface_figure(analysis.determinant, x, y, fixed_deg=fixed,
-                                     curves=curves, step_deg=4.0,
-                                     title=f"det J of {robot.name} (other joints: {fixed_text})")
+    yield determinant_map_figure(analysis.determinant, x, y, fixed_deg=fixed, curves=curves,
+                                 step_deg=4.0, unit=determinant_unit(robot, analysis.task),
+                                 title=f"det J of {robot.name} (other joints: {fixed_text})")
+
+
+def determinant_unit(robot: Robot, task) -> str:
+    """The unit of the determinant of the square task matrix of ``robot`` for ``task``.
+
+    A revolute column of J has metres in its linear rows (m/rad) and pure numbers in its
+    angular rows; a prismatic column has pure numbers in its linear rows and zeros in its
+    angular ones. Every non-zero term of the determinant therefore pairs each prismatic
+    column with a linear row, and the unit is m^(linear rows - prismatic joints).
+
+    >>> from dhkin import load_robot
+    >>> determinant_unit(load_robot("ur5"), ("vx", "vy", "vz", "wx", "wy", "wz"))
+    'm³'
+    >>> determinant_unit(load_robot("planar3r"), ("vx", "vy", "wz"))
+    'm²'
+    """
+    power = sum(name.startswith("v") for name in task) - sum(
+        not joint.revolute for joint in robot.joints)
+    return {0: "1 (no unit)", 1: "m"}.get(power, f"m{str(power).translate(_SUPERSCRIPTS)}")
+
+
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")

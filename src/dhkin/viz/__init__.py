@@ -19,6 +19,7 @@ from .arm import (
     arm_figure,
     arm_slider_figure,
     arm_traces,
+    configurations_figure,
     dh_parameters_figure,
     interactive_arm,
     jacobian_construction_figure,
@@ -54,7 +55,8 @@ from .workspace import (
 )
 
 __all__ = [
-    "arm_figure", "arm_slider_figure", "arm_traces", "dh_parameters_figure", "interactive_arm",
+    "arm_figure", "arm_slider_figure", "arm_traces", "configurations_figure",
+    "dh_parameters_figure", "interactive_arm",
     "jacobian_construction_figure", "wrist_axes_figure",
     "determinant_map_figure", "determinant_slice_figure", "determinant_slider_figure",
     "determinant_surface_figure", "interactive_determinant", "lost_motion_figure",

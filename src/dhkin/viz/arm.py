@@ -4,6 +4,9 @@
 - :func:`arm_slider_figure` adds a plotly slider that moves one joint. All positions are
   computed in Python and stored in the figure, so the slider works in the static HTML of
   the book, with no kernel. (:func:`dhkin.viz.scene.slider_figure` is the generic builder.)
+- :func:`configurations_figure` steps through a few labelled configurations (say, one per
+  singularity) with a slider: one 3D scene instead of one per configuration (a browser
+  keeps only about 16 WebGL contexts per page; each 3D figure takes one).
 - :func:`interactive_arm` returns live ipywidgets sliders for every joint, for Jupyter,
   Binder or Colab (needs a running kernel).
 - The DH parameters of one row, the construction of J column by column, and the wrist axes.
@@ -40,7 +43,8 @@ from .scene import (
     slider_figure,
 )
 
-__all__ = ["arm_traces", "arm_figure", "arm_slider_figure", "interactive_arm",
+__all__ = ["arm_traces", "arm_figure", "arm_slider_figure", "configurations_figure",
+           "interactive_arm",
            "dh_parameters_figure", "jacobian_construction_figure", "wrist_axes_figure"]
 
 
@@ -188,6 +192,50 @@ def arm_slider_figure(
         prefix=f"{name} (deg) = ",
         active=active,
     )
+
+
+def configurations_figure(
+    robot: Robot,
+    configurations: Sequence[tuple[str, Sequence[float]]],
+    *,
+    axis_length: float | None = None,
+    height: int = DEFAULT_HEIGHT + 90,
+    title: str | None = None,
+    prefix: str = "",
+) -> go.Figure:
+    """``robot`` at each of ``configurations``, one at a time, chosen with a plotly slider.
+
+    ``configurations`` is a sequence of ``(label, q)`` pairs, ``q`` of shape (n,) in
+    radians (metres for prismatic joints); ``label`` is the slider's tick text, shown after
+    ``prefix``. The view box (metres, base frame) holds every configuration, so the arm's
+    moves between them are seen to scale. Works in the static book (no kernel); see
+    :func:`slider_figure`.
+
+    >>> import numpy as np
+    >>> from dhkin import load_robot
+    >>> fig = configurations_figure(load_robot("our"), [("zero", np.zeros(6)),
+    ...                                                 ("bent", np.full(6, 0.5))])
+    >>> [step.label for step in fig.layout.sliders[0].steps]
+    ['zero', 'bent']
+    >>> fig.layout.scene.xaxis.title.text
+    'x (m)'
+    """
+    if len(configurations) == 0:
+        raise ValueError("configurations is empty: give (label, q) pairs")
+    labels = [str(label) for label, _ in configurations]
+    q = np.stack([robot.check_q(values) for _, values in configurations])
+    if q.ndim != 2:
+        raise ValueError(f"each configuration must have shape ({robot.n},)")
+    frames = robot.frames(q)
+    flanges = robot.fk(q)
+    states = [
+        arm_traces(robot, q[k], axis_length=axis_length, frames=frames[k], flange=flanges[k])
+        for k in range(len(q))
+    ]
+    points = np.concatenate([frames[:, :, :3, 3].reshape(-1, 3), flanges[:, :3, 3]])
+    title = f"{robot.name}" if title is None else title
+    return slider_figure(states, labels, layout=scene_layout(cube_ranges(points), height, title),
+                         prefix=prefix)
 
 
 def interactive_arm(
