@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..robot import Robot
 
-__all__ = ["dh_table", "latex", "typeset", "verdict_table"]
+__all__ = ["dh_table", "latex", "verdict_table"]
 
 
 def latex(value: sp.Expr | None) -> str:
@@ -61,57 +61,8 @@ def dh_table(robot: Robot) -> str:
     return "\n".join(lines)
 
 
-# Plain-text maths of the verdict tables (theta3, c23, det11, 1e-6, +-pi/2) and its LaTeX.
-_RULES = [
-    (r"\+-pi/2", r"$\\pm\\pi/2$"),
-    (r"\bdet ?J?(11|22)\b", r"$\\det J_{\1}$"),
-    (r"\bdet J\b", r"$\\det J$"),
-    (r"\bJ(11|12|21|22)\b", r"$J_{\1}$"),
-    (r"\b(sin|cos|tan)\((?:theta|t)(\d)\)", r"$\\\1\\theta_\2$"),
-    (r"\b(sin|cos|tan) theta(\d)\b", r"$\\\1\\theta_\2$"),
-    (r"\btheta(\d)\b", r"$\\theta_\1$"),
-    (r"\bomega_z\b", r"$\\omega_z$"),
-    (r"\b([cs])(\d{1,3})\b", r"$\1_{\2}$"),
-    (r"\b([ad])(\d)\b", r"$\1_{\2}$"),
-    (r"\b1e-(\d+)\b", r"$10^{-\1}$"),
-    (r"(\d) deg\b", r"\1°"),
-    (r"(?<![\\\w])pi\b", r"$\\pi$"),
-]
-# A run of maths, numbers and operators, to be joined into one $...$.
-_RUN = re.compile(r"(?:\$[^$]+\$|[-+0-9.=<>()|/°,]| (?=[-+0-9.=<>(|/$]))+")
-
-
-def typeset(text: str) -> str:
-    """Plain-text maths of a verdict-table cell as MyST maths (``theta3`` -> ``$\\theta_3$``).
-
-    Parts already in ``$...$`` are kept. Then runs of maths, numbers and operators are
-    joined into one ``$...$``.
-    """
-    parts = re.split(r"(\$[^$]+\$)", str(text))
-    for i in range(0, len(parts), 2):
-        for pattern, replacement in _RULES:
-            parts[i] = re.sub(pattern, replacement, parts[i])
-    text = "".join(parts)
-
-    def join(match):
-        run = match.group(0)
-        if "$" not in run:
-            return run
-        stripped = run.rstrip(" ,")
-        tail = run[len(stripped):]
-        lead = len(stripped) - len(stripped.lstrip(" ,("))
-        head, body = stripped[:lead], stripped[lead:]
-        while body.count("(") < body.count(")") and body.endswith(")"):
-            body, tail = body[:-1], ")" + tail
-        while body.count("(") > body.count(")") and body.startswith("("):
-            head, body = head + "(", body[1:]
-        if "$" not in body:
-            return run
-        # "|" inside maths is \vert: a bare one would end the Markdown table's cell
-        inner = body.replace("$", "").replace("°", "^\\circ").replace("|", "\\vert ")
-        return f"{head}${inner.strip()}${tail}"
-
-    return _RUN.sub(join, text)
+# A $...$ span of a table cell: its "|" is written \vert, since a bare one would end the cell.
+_MATH = re.compile(r"(\$[^$]+\$)")
 
 
 def verdict_table(rows: list[dict]) -> str:
@@ -119,11 +70,15 @@ def verdict_table(rows: list[dict]) -> str:
 
     Each row is a dict with ``claim`` (what the source says), ``dhkin`` (what the package
     computes), ``verdict`` (``"holds"`` or ``"differs"``, or a short qualified verdict) and
-    optionally ``why``. Plain-text maths in the cells is typeset (:func:`typeset`); pipes
-    in the text are escaped.
+    optionally ``why``. The cells are MyST Markdown whose maths the caller writes in
+    ``$...$`` (LaTeX from sympy, :func:`latex` or
+    :func:`dhkin.book.notation.short_latex`); nothing is converted. Inside maths a ``|`` is
+    written ``\\vert``, outside it is escaped, so that no pipe ends a cell early.
     """
     def cell(text) -> str:
-        return typeset(" ".join(str(text).split())).replace("|", "\\|")
+        parts = _MATH.split(" ".join(str(text).split()))
+        return "".join(part.replace("|", "\\vert ") if k % 2 else part.replace("|", "\\|")
+                       for k, part in enumerate(parts))
 
     lines = ["| # | the paper says | dhkin computes | verdict | why |",
              "|---|---|---|---|---|"]
