@@ -347,3 +347,23 @@ def test_swivel_circle_refuses_other_arms_and_a_stretched_elbow():
     stretched[3] = np.arctan2(0.045, 0.55) + np.arctan2(0.045, 0.3)   # elbow on SW
     with pytest.raises(ValueError, match="shoulder-wrist line"):
         rd.swivel_circle(WAM7, stretched)
+
+
+def test_damping_sweep_stays_under_the_bound_and_costs_accuracy():
+    wam6 = dhkin.load_robot("wam6")
+    q = np.array([0.3, -0.3, 0.6, 1.2, np.deg2rad(0.5), 0.5])
+    direction = rd.still_joint_direction(wam6, q, joint=5)
+    dt, speed = 0.002, 0.1
+    count = int(0.04 / speed / dt) + 1
+    poses = rd.straight_line(wam6.fk(q), direction, 0.02, 0.02, count)
+    q = rd.track(wam6, poses[count // 2::-1], q, dt=dt).q[-1]  # back to the path's start
+    sweep = rd.damping_sweep(wam6, poses, q, [0.01, 0.1], dt=dt)
+    assert sweep.dampings.tolist() == [0.01, 0.1]
+    assert np.all(sweep.peak_speed <= speed / (2 * sweep.dampings) + 1e-9)   # the DLS bound
+    assert np.all(sweep.peak_joint_speed <= sweep.peak_speed + 1e-12)
+    assert sweep.peak_speed[1] < sweep.peak_speed[0] < sweep.undamped_peak_speed
+    assert np.all(sweep.position_error > sweep.undamped_position_error)
+    undamped = rd.track(wam6, poses, q, dt=dt, method="pinv", gain=0.0)
+    assert sweep.undamped_position_error == pytest.approx(undamped.position_error.max(), abs=1e-12)
+    with pytest.raises(ValueError, match="positive"):
+        rd.damping_sweep(wam6, poses, q, [0.0, 0.1], dt=dt)

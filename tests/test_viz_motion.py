@@ -200,3 +200,23 @@ def test_redundancy_figures_serialise_as_typed_arrays(path, runs):
     fig = viz.joint_paths_figure(WAM7, SWIVELS_DEG, {"a": path})
     data = pio.to_json(fig)
     assert '"bdata"' in data and '"dtype":"f4"' in data
+
+
+def test_damping_trade_figure_draws_the_sweep_against_its_bound():
+    sweep = rd.DampingSweep(dampings=np.array([0.01, 0.1]), peak_speed=np.array([4.0, 0.4]),
+                            peak_joint_speed=np.array([3.0, 0.3]),
+                            position_error=np.array([0.002, 0.02]),
+                            undamped_peak_speed=40.0, undamped_position_error=1e-4)
+    fig = viz.damping_trade_figure(sweep, tool_speed=0.1)
+    peak, bound, error = fig.data
+    np.testing.assert_allclose(np.asarray(peak.y, dtype=float), [4.0, 0.4], rtol=1e-6)
+    np.testing.assert_allclose(np.asarray(bound.y, dtype=float), [5.0, 0.5], rtol=1e-6)
+    np.testing.assert_allclose(np.asarray(error.y, dtype=float), [2.0, 20.0], rtol=1e-6)  # mm
+    assert fig.layout.shapes[0].y0 == pytest.approx(0.1)  # the undamped error, mm
+    assert fig.layout.xaxis.type == fig.layout.xaxis2.type == "log"
+    assert fig.layout.yaxis.type == fig.layout.yaxis2.type == "log"
+    assert fig.layout.xaxis.title.text == "damping λ (SI units of J)"
+    assert fig.layout.yaxis.title.text == "peak joint speed |q̇| (rad/s)"
+    assert fig.layout.yaxis2.title.text == "largest tool error (mm)"
+    assert colours(fig) <= OKABE_ITO
+    assert '"dtype":"f4"' in pio.to_json(fig)

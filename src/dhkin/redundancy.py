@@ -80,6 +80,8 @@ __all__ = [
     "numeric_ik",
     "Tracking",
     "track",
+    "DampingSweep",
+    "damping_sweep",
     "METHODS",
     "SECONDARY",
 ]
@@ -473,6 +475,47 @@ def still_joint_direction(robot: Robot, q, joint: int, reference=(0.0, 0.0, 1.0)
     if norm < 1e-12:
         raise ValueError("reference is parallel to the joint's rate row; pick another one")
     return direction / norm
+
+
+@dataclass(frozen=True)
+class DampingSweep:
+    """A path followed open loop with constant damping, once per damping (see
+    :func:`damping_sweep`).
+
+    ``dampings`` (k,) the damping values lambda (> 0; SI units of J); ``peak_speed`` (k,)
+    rad/s: the largest joint-rate norm ``|q_dot|`` along the path; ``peak_joint_speed`` (k,)
+    rad/s: the largest ``|q_dot_i|``; ``position_error`` (k,) m: the largest distance of the
+    tool point from the path. ``undamped_peak_speed`` (rad/s) and ``undamped_position_error``
+    (m): the same for the undamped pseudoinverse (lambda = 0).
+    """
+
+    dampings: np.ndarray
+    peak_speed: np.ndarray
+    peak_joint_speed: np.ndarray
+    position_error: np.ndarray
+    undamped_peak_speed: float
+    undamped_position_error: float
+
+
+def damping_sweep(robot: Robot, poses, q0, dampings, dt: float = 0.01) -> DampingSweep:
+    """Follow ``poses`` from ``q0`` open loop (``gain=0``) by damped least squares, once for
+    each constant damping in ``dampings`` and once undamped (lambda = 0).
+
+    Open loop, so the joint rates are the damped inverse applied to the path's own twist and
+    the bound ``|q_dot| <= |x_dot| / (2 lambda)`` of :func:`damped_pinv` applies to them; the
+    tool error shows what the damping costs.
+    """
+    dampings = np.asarray(dampings, dtype=float).reshape(-1)
+    if dampings.size == 0 or np.any(dampings <= 0):
+        raise ValueError("dampings must be positive")
+    peaks, joint_peaks, errors = [], [], []
+    for lam in np.concatenate([[0.0], dampings]):
+        run = track(robot, poses, q0, dt=dt, method="dls", damping=float(lam), gain=0.0)
+        peaks.append(np.linalg.norm(run.qdot, axis=1).max())
+        joint_peaks.append(np.abs(run.qdot).max())
+        errors.append(run.position_error.max())
+    return DampingSweep(dampings, np.array(peaks[1:]), np.array(joint_peaks[1:]),
+                        np.array(errors[1:]), float(peaks[0]), float(errors[0]))
 
 
 # ===== the self-motion circle of a 7-joint arm ==============================================

@@ -33,6 +33,7 @@ from .determinant import (
     lost_motion_figure,
 )
 from .motion import (
+    damping_trade_figure,
     ellipsoid_path_figure,
     ellipsoid_wireframe,
     interactive_self_motion,
@@ -60,7 +61,7 @@ __all__ = [
     "determinant_surface_figure", "interactive_determinant", "lost_motion_figure",
     "ellipsoid_path_figure", "ellipsoid_wireframe", "interactive_self_motion",
     "joint_paths_figure", "joint_speeds_figure", "locked_sigma_figure", "self_motion_figure",
-    "tracking_figure", "RENDERER_NAME", "BookRenderer", "use_book_renderer",
+    "tracking_figure", "damping_trade_figure", "RENDERER_NAME", "BookRenderer", "use_book_renderer",
     "DEFAULT_HEIGHT", "PALETTE", "slider_figure",
     "duality_figure", "ik_branches_slider_figure", "null_motion_slider_figure",
     "planar_arm_figure", "point_of",

@@ -17,7 +17,7 @@ from plotly.subplots import make_subplots
 from ..ik import self_motion, swivel_angle
 from ..kinematics import reach
 from ..measures import velocity_ellipsoid
-from ..redundancy import swivel_circle
+from ..redundancy import DampingSweep, swivel_circle
 from ..robot import Robot
 from ..zerosets import angle_text
 from .arm import arm_traces
@@ -36,7 +36,7 @@ from .scene import (
 
 __all__ = ["tracking_figure", "ellipsoid_wireframe", "ellipsoid_path_figure",
            "self_motion_figure", "interactive_self_motion", "joint_paths_figure",
-           "joint_speeds_figure", "locked_sigma_figure"]
+           "joint_speeds_figure", "locked_sigma_figure", "damping_trade_figure"]
 
 
 def tracking_figure(runs: dict, *, title: str | None = None,
@@ -389,4 +389,45 @@ def locked_sigma_figure(robot: Robot, q, sweeps: dict, *, locked: int = 3,
         margin={"l": 70, "r": 20, "t": 90 if title else 60, "b": 50},
         legend={"orientation": "h", "x": 0, "y": -0.2, "yanchor": "top",
                 "font": {"size": 11}})
+    return figure
+
+
+def damping_trade_figure(sweep: DampingSweep, tool_speed: float, *, height: int = 420,
+                         title: str | None = "Damping bounds the joint speeds; "
+                                            "the tool falls behind") -> go.Figure:
+    """What constant damping buys and costs along one path (:func:`dhkin.redundancy.damping_sweep`).
+
+    Left: the peak joint-rate norm ``|q̇|`` (rad/s) against the damping λ, with the bound
+    ``tool_speed / (2 λ)`` (``tool_speed`` in m/s) dashed. Right: the largest tool error (mm)
+    against λ, with the undamped pseudoinverse's as a dotted line. Both axes logarithmic;
+    λ in the SI units of J.
+    """
+
+    dampings = np.asarray(sweep.dampings, dtype=float)
+    figure = make_subplots(rows=1, cols=2, horizontal_spacing=0.14)
+    figure.add_trace(go.Scatter(
+        x=dampings.astype(np.float32), y=np.asarray(sweep.peak_speed, dtype=np.float32),
+        mode="lines+markers", name="peak |q̇| (DLS)", line={"color": PALETTE["link"]},
+        hovertemplate="λ = %{x:.3g}<br>peak |q̇| = %{y:.3g} rad/s<extra></extra>"), row=1, col=1)
+    figure.add_trace(go.Scatter(
+        x=dampings.astype(np.float32), y=(tool_speed / (2 * dampings)).astype(np.float32),
+        mode="lines", name="bound |ẋ|/(2λ)", line={"color": PALETTE["muted"], "dash": "dash"},
+        hovertemplate="λ = %{x:.3g}<br>bound = %{y:.3g} rad/s<extra></extra>"), row=1, col=1)
+    figure.add_trace(go.Scatter(
+        x=dampings.astype(np.float32),
+        y=(1000 * np.asarray(sweep.position_error, dtype=float)).astype(np.float32),
+        mode="lines+markers", name="largest error (DLS)", line={"color": PALETTE["z_axis"]},
+        hovertemplate="λ = %{x:.3g}<br>error = %{y:.3g} mm<extra></extra>"), row=1, col=2)
+    figure.add_hline(y=1000 * sweep.undamped_position_error,
+                     line={"color": PALETTE["accent"], "dash": "dot"}, row=1, col=2,
+                     annotation_text="no damping", annotation_position="bottom right")
+    figure.update_xaxes(type="log", title_text="damping λ (SI units of J)", showgrid=True,
+                        gridcolor="#eeeeee")
+    figure.update_yaxes(type="log", title_text="peak joint speed |q̇| (rad/s)", row=1, col=1,
+                        showgrid=True, gridcolor="#eeeeee")
+    figure.update_yaxes(type="log", title_text="largest tool error (mm)", row=1, col=2,
+                        showgrid=True, gridcolor="#eeeeee")
+    figure.update_layout(height=height, plot_bgcolor="white",
+                         legend={"orientation": "h", "y": -0.25},
+                         title={"text": title, "x": 0} if title else None)
     return figure
