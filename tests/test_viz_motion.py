@@ -220,3 +220,18 @@ def test_damping_trade_figure_draws_the_sweep_against_its_bound():
     assert fig.layout.yaxis2.title.text == "largest tool error (mm)"
     assert colours(fig) <= OKABE_ITO
     assert '"dtype":"f4"' in pio.to_json(fig)
+
+
+def test_distance_speed_figure_one_series_per_path():
+    profiles = {"wrist": (np.array([2.0, 1.0, 0.5]), np.array([0.3, 0.6, 1.2])),
+                "elbow": (np.array([10.0, 6.0]), np.array([0.2, 0.4]))}
+    fig = viz.distance_speed_figure(profiles, tool_speed=0.1)
+    assert [t.name for t in fig.data] == ["wrist", "elbow"]
+    np.testing.assert_allclose(np.asarray(fig.data[0].x, dtype=float), [2.0, 1.0, 0.5])
+    np.testing.assert_allclose(np.asarray(fig.data[1].y, dtype=float), [0.2, 0.4], rtol=1e-6)
+    assert fig.layout.xaxis.type == fig.layout.yaxis.type == "log"
+    assert fig.layout.xaxis.title.text == "distance to the singularity (deg)"
+    assert fig.layout.yaxis.title.text == "fastest joint speed max |q̇ᵢ| (rad/s)"
+    assert fig.layout.title.text.startswith("At 0.1 m/s")
+    assert {t.marker.color.upper() for t in fig.data} <= OKABE_ITO
+    assert '"dtype":"f4"' in pio.to_json(fig)

@@ -34,6 +34,7 @@ from .determinant import (
 )
 from .motion import (
     damping_trade_figure,
+    distance_speed_figure,
     ellipsoid_path_figure,
     ellipsoid_wireframe,
     interactive_self_motion,
@@ -61,7 +62,8 @@ __all__ = [
     "determinant_surface_figure", "interactive_determinant", "lost_motion_figure",
     "ellipsoid_path_figure", "ellipsoid_wireframe", "interactive_self_motion",
     "joint_paths_figure", "joint_speeds_figure", "locked_sigma_figure", "self_motion_figure",
-    "tracking_figure", "damping_trade_figure", "RENDERER_NAME", "BookRenderer", "use_book_renderer",
+    "tracking_figure", "damping_trade_figure", "distance_speed_figure",
+    "RENDERER_NAME", "BookRenderer", "use_book_renderer",
     "DEFAULT_HEIGHT", "PALETTE", "slider_figure",
     "duality_figure", "ik_branches_slider_figure", "null_motion_slider_figure",
     "planar_arm_figure", "point_of",

@@ -36,7 +36,8 @@ from .scene import (
 
 __all__ = ["tracking_figure", "ellipsoid_wireframe", "ellipsoid_path_figure",
            "self_motion_figure", "interactive_self_motion", "joint_paths_figure",
-           "joint_speeds_figure", "locked_sigma_figure", "damping_trade_figure"]
+           "joint_speeds_figure", "locked_sigma_figure", "damping_trade_figure",
+           "distance_speed_figure"]
 
 
 def tracking_figure(runs: dict, *, title: str | None = None,
@@ -430,4 +431,32 @@ def damping_trade_figure(sweep: DampingSweep, tool_speed: float, *, height: int 
     figure.update_layout(height=height, plot_bgcolor="white",
                          legend={"orientation": "h", "y": -0.25},
                          title={"text": title, "x": 0} if title else None)
+    return figure
+
+
+def distance_speed_figure(profiles: dict, tool_speed: float, *, height: int = 420,
+                          title: str | None = None) -> go.Figure:
+    """The fastest joint against the distance to a singularity, one marker series per path.
+
+    ``profiles`` maps a label to ``(distance_deg, speed)``: for each sample of a tracked path
+    its distance to the singularity it approaches (degrees of joint motion,
+    :func:`dhkin.singularities.proximity.path_distances`) and its fastest joint speed
+    ``max_i |q̇ᵢ|`` (rad/s). ``tool_speed`` (m/s) names the paths' speed in the default
+    title. Both axes logarithmic.
+    """
+
+    figure = go.Figure()
+    for (label, (distance, speed)), colour in zip(profiles.items(), itertools.cycle(RUN_COLOURS)):
+        figure.add_trace(go.Scatter(
+            x=np.asarray(distance, dtype=np.float32), y=np.asarray(speed, dtype=np.float32),
+            mode="markers", name=label, marker={"size": 4, "color": colour},
+            hovertemplate="%{x:.3g} deg<br>%{y:.3g} rad/s<extra>" + label + "</extra>"))
+    if title is None:
+        title = f"At {tool_speed:g} m/s: fastest joint against the distance to the singularity"
+    figure.update_layout(
+        title={"text": title, "x": 0}, height=height, plot_bgcolor="white",
+        xaxis={"title": {"text": "distance to the singularity (deg)"}, "type": "log",
+               "showgrid": True, "gridcolor": "#eeeeee"},
+        yaxis={"title": {"text": "fastest joint speed max |q̇ᵢ| (rad/s)"}, "type": "log",
+               "showgrid": True, "gridcolor": "#eeeeee"})
     return figure
