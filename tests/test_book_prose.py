@@ -34,7 +34,10 @@ NOTEBOOKS = sorted(p for p in (ROOT / "book").glob("*.ipynb"))
 
 # (notebook stem, number) -> why this number may be typed. Keep this short: each entry is
 # an input the reader is invited to change, or a fixed constant of notation, never a result.
-ALLOWED: dict[tuple[str, str], str] = {}
+ALLOWED: dict[tuple[str, str], str] = {
+    ("singularities-wam", "0.25"): "exercise ch5-finer-grid: the finer grid step (deg) the "
+                                   "reader is asked to try",
+}
 
 # What names things rather than states a result: the paper's or a book's tables, figures,
 # sections, equations, listings, the years of references.
