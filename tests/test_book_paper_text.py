@@ -173,3 +173,8 @@ def test_robot_files_are_the_printed_tables():
                        ("wam6_listing", paper.LISTING["wam"])]:
         robot = dhkin.load_robot(name)
         assert [(j.a, j.alpha, j.d) for j in robot.joints] == paper.dh_rows(rows), name
+
+
+def test_the_arm_singularity_the_paper_concludes(text):
+    found = re.findall(r"approximately \$\\theta_3 = (\d+)°\$", text)
+    assert found == [str(paper.ARM_SINGULARITY_DEG)]

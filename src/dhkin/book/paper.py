@@ -20,7 +20,8 @@ import sympy as sp
 
 from ..zerosets import expression_function
 
-__all__ = ["CITATION", "DH_TABLES", "LISTING", "TABLE_4_DEG", "DET11_WAM", "DET22_WAM",
+__all__ = ["CITATION", "DH_TABLES", "LISTING", "TABLE_4_DEG", "ARM_SINGULARITY_DEG",
+           "DET11_WAM", "DET22_WAM",
            "DET_OUR", "APPENDIX_A", "APPENDIX_B", "parse", "appendix_jacobian", "dh_rows",
            "grid_search"]
 
@@ -56,6 +57,10 @@ TABLE_4_DEG = [
     ([120, 121], 327), ([300, 301], 327),
     ([145], 328), ([325], 328),
 ]
+
+#: Section VI.A.1, the paper's conclusion from Table 4 about the WAM's arm singularity:
+#: "This angle is approximately theta_3 = 326°" (degrees).
+ARM_SINGULARITY_DEG = 326
 
 #: Section VI.A.1: det(J11) of the WAM, as printed (4 significant digits).
 DET11_WAM = ("0.1490*cos(t2)*cos(t3)^2 - 0.1117*sin(t2) - 0.0913*cos(t2)*cos(t3) "
