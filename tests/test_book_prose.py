@@ -97,17 +97,40 @@ def test_the_rules_see_what_they_should():
     cell = 'x = 98.5\nMarkdown(f"the elbow at {x:.2f} and 22 points, not {0.5 * x}")'
     assert typed_numbers(printed_text(cell)) == ["22"]
     row = 'rows.append(dict(claim="eq. 1.5", verdict="0.25"))'
+    spanning = 'Markdown(f"$x = {x}$ (the arm **stretched**) and $y = {d["det_J11"]:.2f}$")'
+    assert python_in_math(printed_text(spanning)) == []
+    assert typed_numbers(printed_text(spanning)) == []
+    assert python_in_math(printed_text('Markdown("$a*b$ " + f"{x}")')) == ["$a*b$"]
     assert typed_numbers(printed_text(row)) == ["0.25"]
 
 
 PRINTED_KEYWORDS = {"dhkin", "verdict"}
 
 
+def literal(node) -> str:
+    """The text a string expression prints, with ``X`` for each computed value.
+
+    A string constant is itself; an f-string is its literal parts with ``X`` for every
+    ``{value}`` (whatever the value's expression holds, a dict key included); ``a + b`` is
+    the two joined; anything else (a name, a call) is a computed value, ``X``.
+    """
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return node.value
+    if isinstance(node, ast.JoinedStr):
+        return "".join(literal(part) if isinstance(part, ast.Constant) else "X"
+                       for part in node.values)
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Add):
+        return literal(node.left) + literal(node.right)
+    if isinstance(node, ast.IfExp):
+        return literal(node.body) + " " + literal(node.orelse)
+    return "X"
+
+
 def printed_text(source: str) -> str:
     """The literal text of the sentences a code cell prints (see the module docstring).
 
-    The constant parts of every string argument of ``Markdown(...)`` and of the keyword
-    arguments ``dhkin=``/``verdict=``; an f-string's ``{values}`` are left out.
+    The :func:`literal` text of every argument of ``Markdown(...)`` and of the keyword
+    arguments ``dhkin=``/``verdict=``.
     """
     lines = [line for line in source.splitlines() if not line.lstrip().startswith(("%", "!"))]
     try:
@@ -115,33 +138,13 @@ def printed_text(source: str) -> str:
     except SyntaxError:
         return ""
     parts: list[str] = []
-
-    def constants(node):
-        for sub in ast.walk(node):
-            if isinstance(sub, ast.Constant) and isinstance(sub.value, str):
-                parts.append(sub.value)
-            elif isinstance(sub, ast.FormattedValue):
-                # the {value} itself is computed; its format spec (".2f") is not prose
-                sub.format_spec = None
-
     for node in ast.walk(tree):
         if not isinstance(node, ast.Call):
             continue
         name = getattr(node.func, "id", getattr(node.func, "attr", ""))
         if name == "Markdown":
-            for arg in node.args:
-                for sub in ast.walk(arg):
-                    if isinstance(sub, ast.FormattedValue):
-                        sub.value = ast.Constant(" ")
-                        sub.format_spec = None
-                constants(arg)
-        for keyword in node.keywords:
-            if keyword.arg in PRINTED_KEYWORDS:
-                for sub in ast.walk(keyword.value):
-                    if isinstance(sub, ast.FormattedValue):
-                        sub.value = ast.Constant(" ")
-                        sub.format_spec = None
-                constants(keyword.value)
+            parts += [literal(arg) for arg in node.args]
+        parts += [literal(k.value) for k in node.keywords if k.arg in PRINTED_KEYWORDS]
     return "\n".join(parts)
 
 
