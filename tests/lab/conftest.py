@@ -28,6 +28,7 @@ import urllib.error
 import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
+from urllib.parse import urlsplit
 
 import pytest
 import yaml
@@ -224,6 +225,37 @@ def browser():
         )
         yield browser
         browser.close()
+
+
+# The browser window of the test: a common laptop screen. (The WebGL of plotly's 3D figures
+# runs on the CPU here, through SwiftShader, and costs in proportion to the pixels drawn.)
+VIEWPORT = {"width": 1024, "height": 768}
+
+
+@dataclass
+class LabContext:
+    """The session's browser context, and the requests it refused to send off 127.0.0.1."""
+
+    context: object
+    foreign: list[str] = field(default_factory=list)
+
+    def route(self, route):
+        url = route.request.url
+        if url.startswith(("data:", "blob:")) or urlsplit(url).hostname == "127.0.0.1":
+            route.continue_()
+        else:
+            self.foreign.append(url)
+            route.abort()
+
+
+@pytest.fixture(scope="session")
+def lab_context(browser, lab):
+    """One browser context for the session (its HTTP cache shared by the notebooks)."""
+    context = browser.new_context(viewport=VIEWPORT)
+    state = LabContext(context)
+    context.route("**/*", state.route)
+    yield state
+    context.close()
 
 
 @pytest.fixture(scope="session")

@@ -124,31 +124,34 @@ def _text(value) -> str:
 
 
 class Visit:
-    """One notebook in a fresh browser context, recording what goes wrong."""
+    """One notebook in a new page of the session's browser context, recording what goes wrong.
 
-    def __init__(self, browser, lab):
+    The context (see ``lab_context`` in conftest.py) routes every request: those that would
+    leave 127.0.0.1 are aborted and listed in ``lab_context.foreign``; a visit reports the
+    ones made while it was open. Sharing the context keeps the browser's HTTP cache, so
+    JupyterLab's scripts load once per session, not once per notebook; each notebook still
+    opens in a workspace of its own.
+    """
+
+    def __init__(self, lab_context, lab):
         self.lab = lab
-        self.context = browser.new_context(viewport={"width": 1280, "height": 900})
-        self.page = self.context.new_page()
-        self.foreign: list[str] = []
+        self.lab_context = lab_context
+        self.foreign_before = len(lab_context.foreign)
+        self.page = lab_context.context.new_page()
         self.console: list[str] = []
+        self.sockets: list[str] = []
         self.notes: dict[str, object] = {}
-        self.context.route("**/*", self._route)
         self.page.on("websocket", self._websocket)
         self.page.on("pageerror", lambda exc: self.console.append(f"pageerror: {exc}"))
         self.page.on("console", self._console_message)
 
-    def _route(self, route):
-        url = route.request.url
-        if url.startswith(("data:", "blob:")) or urlsplit(url).hostname == "127.0.0.1":
-            route.continue_()
-        else:
-            self.foreign.append(url)
-            route.abort()
+    @property
+    def foreign(self) -> list[str]:
+        return self.lab_context.foreign[self.foreign_before:] + self.sockets
 
     def _websocket(self, socket):
         if urlsplit(socket.url).hostname != "127.0.0.1":
-            self.foreign.append(socket.url)
+            self.sockets.append(socket.url)
 
     def _console_message(self, message):
         if message.type == "error" and not any(i in message.text for i in IGNORED_CONSOLE):
@@ -156,12 +159,12 @@ class Visit:
 
     def close(self):
         self.lab.remember_kernels()
-        self.context.close()
+        self.page.close()
 
 
-def test_notebook(lab, browser, notebook):
+def test_notebook(lab, lab_context, notebook):
     """``notebook`` runs over every notebook of _toc.yml (see conftest.py)."""
-    visit = Visit(browser, lab)
+    visit = Visit(lab_context, lab)
     page = visit.page
     log_start = lab.log_size()
     proxied_before = len(lab.proxy.requests)
