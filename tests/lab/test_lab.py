@@ -174,11 +174,13 @@ def test_notebook(lab, lab_context, notebook):
         workspace = "dhkin-" + re.sub(r"[^a-z0-9]+", "-", notebook.lower())
         page.goto(f"{lab.url}lab/workspaces/{workspace}/tree/{quote(notebook)}"
                   f"?reset&token={lab.token}", wait_until="load", timeout=OPEN_TIMEOUT_MS)
+        visit.notes["load s"] = round(time.monotonic() - start, 1)
         page.wait_for_function(
             f"(path) => {_PANEL} && window.jupyterapp.shell.currentWidget.context &&"
             " window.jupyterapp.shell.currentWidget.context.path === path",
             arg=notebook, timeout=OPEN_TIMEOUT_MS,
         )
+        visit.notes["notebook s"] = round(time.monotonic() - start, 1)
         kernel = page.evaluate(_READY)
         assert kernel, f"{notebook}: no kernel started"
         visit.notes["open s"] = round(time.monotonic() - start, 1)

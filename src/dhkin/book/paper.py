@@ -209,7 +209,13 @@ def grid_search(determinant, variables=("theta2", "theta3"), *, step_deg: float 
     function = expression_function(determinant, names[0], names[1], fixed_deg)
     count = int(np.ceil((upper_deg - lower_deg) / step_deg - 1e-9))
     grid = lower_deg + step_deg * np.arange(count)
-    first, second = np.meshgrid(grid, grid, indexing="ij")
-    values = function(np.deg2rad(first), np.deg2rad(second))
-    keep = np.abs(values) < threshold
-    return np.column_stack([first[keep], second[keep]]).astype(float)
+    kept = []
+    rows = max(1, _GRID_BLOCK // count)  # a block of rows at a time: a 0.1-degree grid has
+    for start in range(0, count, rows):  # 13 million points, too many for one array each
+        first, second = np.meshgrid(grid[start:start + rows], grid, indexing="ij")
+        keep = np.abs(function(np.deg2rad(first), np.deg2rad(second))) < threshold
+        kept.append(np.column_stack([first[keep], second[keep]]))
+    return np.concatenate(kept).astype(float)
+
+
+_GRID_BLOCK = 1 << 18  # grid points evaluated at once by grid_search
