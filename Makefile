@@ -54,6 +54,8 @@ colab-cell: venv
 
 # Stages in order; each prints its wall time; all run, and the target fails if any failed.
 # pytest's exit code 5 ("no tests collected") counts as a failure: every stage has tests.
+# The last three test the notebooks as live readers meet them: in JupyterLab in Chromium,
+# in Binder's environment, and through Colab's install cell (see README.md).
 test: venv
 	@bash tools/stages.sh \
 	    "ruff" "$(VENV)/bin/ruff check src tests benchmarks book/_ext tools" \
@@ -61,12 +63,14 @@ test: venv
 	    "doctest" "$(PY) -m pytest --doctest-modules src -q -p no:cacheprovider" \
 	    "nbval" "$(PY) -m pytest --nbval-lax --nbval-current-env --nbval-cell-timeout=60 book/ -q -p no:cacheprovider" \
 	    "book" "$(JB) build . --all -W -n --keep-going" \
-	    "browser" "$(PY) -m pytest tests/browser -q"
+	    "browser" "$(PY) -m pytest tests/browser -q" \
+	    $(LIVE_STAGES)
 
-# The live-notebook tests (issue 15, not finished: the JupyterLab stage takes far longer
-# than its 4-minute budget on the 2-core machine), kept out of `make test` until they are.
+# The live-notebook stages alone.
 test-live: venv
-	@bash tools/stages.sh \
+	@bash tools/stages.sh $(LIVE_STAGES)
+
+LIVE_STAGES = \
 	    "lab" "$(PY) -m pytest tests/lab -q -p no:cacheprovider -n $(LAB_WORKERS) --dist worksteal --durations=0" \
 	    "binder" "$(PY) -m pytest tests/live/test_binder.py -q -p no:cacheprovider" \
 	    "colab" "$(PY) -m pytest tests/live/test_colab.py -q -p no:cacheprovider"

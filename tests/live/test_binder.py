@@ -7,11 +7,10 @@ project's extras. This test does the same in a fresh venv, ``_build/binder/venv`
 Python packages of repo2docker's base environment (``REPO2DOCKER_BASE``), then
 binder/requirements.txt.
 
-The base environment matters: the notebooks' figures go through plotly's mimetype renderer,
-which needs ``nbformat``, and only the Jupyter packages bring it (dhkin does not depend on
-it). With ``ipykernel`` alone every figure cell fails with "Mime type rendering requires
-nbformat>=4.2.0 but it is not installed": true of a bare ``pip install dhkin ipykernel``,
-but not of Binder.
+The base environment matters: it is where the kernel and the widget and plotly front-end
+extensions come from. (The notebooks' figures go through plotly's mimetype renderer, which
+needs ``nbformat``: dhkin depends on it, so that a bare ``pip install dhkin ipykernel`` shows
+figures too.)
 
 Then nbval (from the test venv, which has it) executes every notebook of book/ with a kernel
 that runs the Binder venv's python, so the notebooks see exactly Binder's packages: one that
