@@ -9,7 +9,9 @@
   ``DHKIN_STATIC_BOOK=1``, and :func:`dhkin.book.widgets.live` then shows a one-line note
   instead of building the widget. Should a page keep widget state anyway, myst-nb adds its
   ``nb_ipywidgets_js`` scripts (``_config.yml``) and the build fails here, instead of
-  producing a page whose sliders do not move or that reaches for a CDN.
+  producing a page whose sliders do not move or that reaches for a CDN. The note gets
+  this page's own launch links (Binder, Colab: the theme's launch buttons, the rocket at
+  the top of the page, for this page), so a reader can open the live version from there.
 
 MathJax is served by the ``sphinx-mathjax-offline`` extension.
 
@@ -20,7 +22,9 @@ The extension also sets ``DHKIN_PLOTLY_MIMETYPES=text/html`` for the kernels the
 from __future__ import annotations
 
 import hashlib
+import html
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -63,6 +67,7 @@ def _drop_duplicate_scripts(scripts: list) -> None:
 
 
 def _page_context(app: Sphinx, pagename, templatename, context, doctree) -> None:
+    _add_launch_links(context)  # runs after the theme built them (priority, see setup())
     scripts = context.get("script_files", [])
     _drop_duplicate_scripts(scripts)
     # A figure may sit in the page or inside saved widget state (an ipywidgets Output).
@@ -79,6 +84,31 @@ def _page_context(app: Sphinx, pagename, templatename, context, doctree) -> None
             f"dhkin_assets: page {pagename!r} keeps saved ipywidgets state, whose sliders do "
             "not move on a static page; show live widgets with dhkin.book.widgets.live."
         )
+
+
+NOTE = re.compile(r'(<p class="dhkin-live-note">.*?)(</p>)', re.S)
+
+
+def _launch_links(context) -> list[tuple[str, str]]:
+    """(text, url) of the page's launch buttons, as sphinx-book-theme built them."""
+    for group in context.get("header_buttons", []):
+        if group.get("label") == "launch-buttons":
+            return [(b["text"], b["url"]) for b in group.get("buttons", [])
+                    if b.get("type") == "link"]
+    return []
+
+
+def _add_launch_links(context) -> None:
+    """Append this page's launch links to every live-widget note of its body."""
+    links = _launch_links(context)
+    body = context.get("body", "")
+    if not links or "dhkin-live-note" not in body:
+        return
+    anchors = " · ".join(
+        f'<a class="dhkin-launch" href="{html.escape(url)}">{html.escape(text)}</a>'
+        for text, url in links)
+    context["body"] = NOTE.sub(lambda m: f"{m.group(1)} Open it live: {anchors}.{m.group(2)}",
+                               body)
 
 
 def _copy_assets(app: Sphinx, exception: Exception | None) -> None:

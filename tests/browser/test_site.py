@@ -163,6 +163,12 @@ def test_live_widget_cells_show_a_note(browser, base_url, site):
     try:
         assert page.locator(".dhkin-live-note").count() == 1
         assert "launch button" in page.locator(".dhkin-live-note").first.text_content()
+        # the note carries this page's own launch links (not followed: no network here)
+        links = {a.text_content(): a.get_attribute("href")
+                 for a in page.locator(".dhkin-live-note a.dhkin-launch").all()}
+        assert set(links) == {"Binder", "Colab"}, links
+        assert links["Binder"].endswith("?urlpath=lab/tree/book/intro.ipynb")
+        assert links["Colab"].endswith("/blob/main/book/intro.ipynb")
         assert page.locator('script[type="application/vnd.jupyter.widget-view+json"]').count() == 0
         assert page.locator('script[type="application/vnd.jupyter.widget-state+json"]').count() == 0
     finally:
