@@ -107,7 +107,7 @@ def _add_launch_links(context) -> None:
     anchors = " · ".join(
         f'<a class="dhkin-launch" href="{html.escape(url)}">{html.escape(text)}</a>'
         for text, url in links)
-    context["body"] = NOTE.sub(lambda m: f"{m.group(1)} Open it live: {anchors}.{m.group(2)}",
+    context["body"] = NOTE.sub(lambda m: f"{m.group(1)} Launch this page: {anchors}.{m.group(2)}",
                                body)
 
 
