@@ -7,6 +7,7 @@ diffs. `make clean-notebooks` (tools/clean_notebooks.py) strips them.
 from __future__ import annotations
 
 import ast
+import sys
 from pathlib import Path
 
 import nbformat
@@ -75,6 +76,23 @@ def test_imports_dhkin(notebook):
     path, nb = notebook
     imported = set().union(*(_imports(c.source) for c in nb.cells if c.cell_type == "code"))
     assert "dhkin" in imported, f"{path.name} does not import dhkin"
+
+
+# What a reader's environment has: dhkin's own dependencies (pyproject.toml), IPython with
+# its kernel, and the standard library. Binder and Colab install nothing else (the binder
+# stage of make test runs the notebooks there); book-build helpers such as myst_nb's glue
+# go through dhkin.book.glue.
+READER_PACKAGES = {"dhkin", "numpy", "sympy", "yaml", "numba", "plotly", "ipywidgets",
+                   "IPython", "nbformat"}
+
+
+def test_imports_only_what_readers_have(notebook):
+    path, nb = notebook
+    imported = set().union(*(_imports(c.source) for c in nb.cells if c.cell_type == "code"))
+    foreign = sorted(imported - READER_PACKAGES - set(sys.stdlib_module_names))
+    assert not foreign, (
+        f"{path.name} imports {foreign}, which Binder's and Colab's environments lack"
+    )
 
 
 def test_thin(notebook):
