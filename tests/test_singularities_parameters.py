@@ -94,3 +94,16 @@ def test_cli_symbolic_parameters(capsys):
     data = json.loads(capsys.readouterr().out)
     assert data["cancelled"] == ["d1", "d3"]
     assert set(data["blocks"]) == {"det_J11", "det_J22"}
+
+
+def test_negative_lengths_are_said_to_enter_negated():
+    """Symbols are magnitudes: the UR5's negative a2, a3 are named, with their table values."""
+    from dhkin import load_robot
+    from dhkin.singularities import analyse
+    from dhkin.singularities.parameters import symbolic_parameters
+
+    symbolic = symbolic_parameters(analyse(load_robot("ur5")))
+    assert symbolic.negated == ("a2", "a3")
+    assert "the table's $a_{2} = -0.425$, $a_{3} = -0.39225$ enter the formula as" in (
+        symbolic.values_latex())
+    assert symbolic_parameters(analyse(load_robot("puma560"))).negated == ()

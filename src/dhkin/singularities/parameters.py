@@ -182,6 +182,8 @@ class SymbolicParameters:
     seconds: float
     conditions: tuple[tuple[sp.Expr, ...], ...] = ()
     minor_constants: dict[str, sp.Expr] | None = None
+    #: the symbols whose length is negative in the table (it enters as ``-aK`` / ``-dK``)
+    negated: tuple[str, ...] = ()
 
     def substitute(self, expression: sp.Expr) -> sp.Expr:
         """``expression`` with the symbols replaced by their values."""
@@ -206,7 +208,15 @@ class SymbolicParameters:
         shown = ", ".join(f"${_name(k, True)} = {float(v):.6g}$"
                           for k, v in self.values.items())
         cancelled = ", ".join(f"${_name(sp.Symbol(c), True)}$" for c in self.cancelled)
-        return f"{shown} (metres)" + (f"; {cancelled} cancel" if cancelled else "")
+        text = f"{shown} (metres)" + (f"; {cancelled} cancel" if cancelled else "")
+        if self.negated:
+            names = [_name(sp.Symbol(n), True) for n in self.negated]
+            text += ("; the symbols are the lengths' magnitudes: the table's "
+                     + ", ".join(f"${n} = -{float(self.values[sp.Symbol(m, positive=True)]):.6g}$"
+                                 for n, m in zip(names, self.negated, strict=True))
+                     + (" enters" if len(names) == 1 else " enter") + " the formula as "
+                     + ", ".join(f"$-{n}$" for n in names))
+        return text
 
     def update_json(self, data: dict, analysis) -> dict:
         """The JSON form of ``analysis`` (``data``) with the expressions in the symbols:
@@ -307,7 +317,7 @@ def symbolic_parameters(analysis) -> SymbolicParameters:
         cancelled = tuple(str(s) for s in values if str(s) not in seen)
         return SymbolicParameters(values, None, sp.Integer(1), tuple(factors), None, minors,
                                   cancelled, time.perf_counter() - started, conditions,
-                                  minor_constants)
+                                  minor_constants, _negated(robot, values))
     constant, listed, blocks = symbolic_factorization(table, values,
                                                       decouple=analysis.decoupled)
     forms = [f for f, _, _ in listed]
@@ -331,7 +341,14 @@ def symbolic_parameters(analysis) -> SymbolicParameters:
     free = {str(s) for s in determinant.free_symbols}
     cancelled = tuple(str(s) for s in values if str(s) not in free)
     return SymbolicParameters(values, determinant, constant, tuple(factors), blocks, None,
-                              cancelled, time.perf_counter() - started)
+                              cancelled, time.perf_counter() - started,
+                              negated=_negated(robot, values))
+
+
+def _negated(robot: Robot, values: dict) -> tuple[str, ...]:
+    """The names of the symbols (``a2``, ``d3``) whose table length is negative."""
+    return tuple(str(symbol) for symbol in values
+                 if float(getattr(robot.joints[int(str(symbol)[1:]) - 1], str(symbol)[0])) < 0)
 
 
 def _in_ring(expression: sp.Expr, variables: TrigVariables) -> sp.Expr:
