@@ -17,6 +17,7 @@ import shutil
 import sys
 
 import nbformat
+import yaml
 from live_envs import BUILD, ROOT, clean_env, fresh_venv, pip_install, run
 
 COLAB = BUILD / "colab"
@@ -83,4 +84,7 @@ def test_install_cell_installs_dhkin_from_a_wheel_of_the_checkout(repository_url
     assert report["file"].startswith(str(COLAB / "venv")), report["file"]
     shipped = sorted(p.stem for p in (ROOT / "robots").glob("*.yaml"))
     assert sorted(report["robots"]) == shipped, report["robots"]
-    assert all(n >= 6 for n in report["robots"].values()), report["robots"]
+    # each loaded with all its joints: as many as its file lists (read here with yaml alone)
+    joints = {p.stem: len(yaml.safe_load(p.read_text(encoding="utf-8"))["joints"])
+              for p in (ROOT / "robots").glob("*.yaml")}
+    assert report["robots"] == joints, (report["robots"], joints)
