@@ -1,42 +1,24 @@
 """Fixtures for the browser tests: the built site served on 127.0.0.1, and Debian's Chromium.
 
 The tests skip, saying why, when Chromium or the built site is missing on a developer's
-machine; with CI=true (as `.ci/run` sets) they fail instead.
+machine; with CI=true (as `.ci/run` sets) they fail instead. Chromium itself comes from
+``tests/chromium.py``, shared with the JupyterLab test.
 """
 
 from __future__ import annotations
 
 import functools
-import os
-import shutil
 import threading
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
+import chromium
 import pytest
+from chromium import missing
 
 ROOT = Path(__file__).resolve().parents[2]
 SITE = ROOT / "_build" / "html"
-IN_CI = os.environ.get("CI", "").lower() in {"1", "true", "yes"}
-
-# Flags that work for Debian's chromium as root, headless (see shared notes); swiftshader
-# gives plotly's 3D (WebGL) figures a software renderer.
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--enable-unsafe-swiftshader",
-]
-
-
-def _missing(reason: str):
-    if IN_CI:
-        pytest.fail(f"{reason} (CI=true: the browser tests must run)", pytrace=False)
-    pytest.skip(reason)
+browser = chromium.browser  # the session fixture, shared with tests/lab
 
 
 def site_pages() -> list[str]:
@@ -67,7 +49,7 @@ def pages() -> list[str]:
 @pytest.fixture(scope="session")
 def site() -> Path:
     if not (SITE / "index.html").is_file():
-        _missing(f"no built site at {SITE}: run `make book` first")
+        missing(f"no built site at {SITE}: run `make book` first", "the browser tests")
     return SITE
 
 
@@ -87,19 +69,3 @@ def base_url(site: Path):
     server.shutdown()
     server.server_close()
     thread.join(timeout=5)
-
-
-@pytest.fixture(scope="session")
-def browser():
-    executable = shutil.which("chromium")
-    if executable is None:
-        _missing("Chromium not found on PATH: `apt-get install chromium` (Debian) to run these")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        # Playwright gives every launch a fresh temporary profile (user data dir).
-        browser = playwright.chromium.launch(
-            executable_path=executable, headless=True, args=CHROMIUM_ARGS
-        )
-        yield browser
-        browser.close()

@@ -9,9 +9,9 @@ On the intro page, moving the plotly slider changes what is drawn.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from urllib.parse import urlsplit
 
 import pytest
+from chromium import stays_local
 
 TIMEOUT_MS = 30_000
 
@@ -35,8 +35,7 @@ def visit(browser, url: str) -> Visit:
     record = Visit(page)
 
     def route(route):
-        host = urlsplit(route.request.url).hostname
-        if route.request.url.startswith(("data:", "blob:")) or host == "127.0.0.1":
+        if stays_local(route.request.url):
             route.continue_()
         else:
             record.foreign.append(route.request.url)
@@ -122,6 +121,20 @@ def first_slider_figure(page):
     return graph, graph.locator(".slider-group > text.slider-label")
 
 
+def click_slider(page, graph, label_text: str, fraction: float) -> None:
+    """Click ``graph``'s slider rail at ``fraction`` of its length and wait until the slider's
+    label is no longer ``label_text`` (and half a second more for plotly to redraw)."""
+    rail = graph.locator(".slider-rail-touch-rect").bounding_box()
+    page.mouse.click(rail["x"] + fraction * rail["width"], rail["y"] + rail["height"] / 2)
+    page.wait_for_function(
+        """([gd, text]) =>
+            gd.querySelector('.slider-group > text.slider-label').textContent !== text""",
+        arg=[graph.element_handle(), label_text],
+        timeout=TIMEOUT_MS,
+    )
+    page.wait_for_timeout(500)
+
+
 def test_slider_moves_the_arm(browser, base_url, site):
     """Clicking along the intro figure's slider redraws the arm (no kernel involved)."""
     record = visit(browser, base_url + "book/intro.html")
@@ -132,15 +145,7 @@ def test_slider_moves_the_arm(browser, base_url, site):
         before_image = graph.screenshot()
         before_x = graph.evaluate("gd => Array.from(gd._fullData[0].x)")
 
-        rail = graph.locator(".slider-rail-touch-rect").bounding_box()
-        page.mouse.click(rail["x"] + 0.9 * rail["width"], rail["y"] + rail["height"] / 2)
-        page.wait_for_function(
-            """([gd, text]) =>
-                gd.querySelector('.slider-group > text.slider-label').textContent !== text""",
-            arg=[graph.element_handle(), before_label],
-            timeout=TIMEOUT_MS,
-        )
-        page.wait_for_timeout(500)
+        click_slider(page, graph, before_label, 0.9)
         after_label = label.text_content()
         after_x = graph.evaluate("gd => Array.from(gd._fullData[0].x)")
         after_image = graph.screenshot()
@@ -191,15 +196,7 @@ def test_ik_branch_slider_moves_the_solutions(browser, base_url, site):
         before_label = label.text_content()
         both = "gd => [Array.from(gd._fullData[0].x), Array.from(gd._fullData[8].y)]"
         before = graph.evaluate(both)
-        rail = graph.locator(".slider-rail-touch-rect").bounding_box()
-        page.mouse.click(rail["x"] + 0.6 * rail["width"], rail["y"] + rail["height"] / 2)
-        page.wait_for_function(
-            """([gd, text]) =>
-                gd.querySelector('.slider-group > text.slider-label').textContent !== text""",
-            arg=[graph.element_handle(), before_label],
-            timeout=TIMEOUT_MS,
-        )
-        page.wait_for_timeout(500)
+        click_slider(page, graph, before_label, 0.6)
         after = graph.evaluate(both)
         assert before_label.startswith("wrist centre short of full stretch (mm) = ")
         assert after[0] != before[0], "the arms did not move"

@@ -7,8 +7,8 @@ its kernels try to fetch over HTTP(S) goes to a recording proxy on 127.0.0.1 (wh
 it), so the test can tell that nothing tried to leave the machine. The server and every
 kernel it started are stopped at the end of the session, whatever happened.
 
-Like tests/browser, the test skips (saying why) when Chromium is missing on a developer's
-machine and fails instead under CI=true (as `.ci/run` sets).
+Chromium comes from ``tests/chromium.py`` (shared with tests/browser): the test skips
+(saying why) when it is missing on a developer's machine and fails instead under CI=true.
 """
 
 from __future__ import annotations
@@ -28,28 +28,16 @@ import urllib.error
 import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
-from urllib.parse import urlsplit
 
+import chromium
 import pytest
 import yaml
+from chromium import stays_local
 
 ROOT = Path(__file__).resolve().parents[2]
-IN_CI = os.environ.get("CI", "").lower() in {"1", "true", "yes"}
+browser = chromium.browser  # the session fixture, shared with tests/browser
 START_TIMEOUT_S = 90
 STOP_TIMEOUT_S = 30
-
-# The same flags as tests/browser/conftest.py: they work for Debian's chromium as root,
-# headless; swiftshader gives plotly's 3D (WebGL) figures a software renderer.
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--enable-unsafe-swiftshader",
-]
 
 # JupyterLab options that keep it from reaching the internet: no news feed, no update check
 # (both would fetch from the internet), and the read-only extension manager (the default one
@@ -68,12 +56,6 @@ USER_SETTINGS = {
         "checkForUpdates": False,
     },
 }
-
-
-def _missing(reason: str):
-    if IN_CI:
-        pytest.fail(f"{reason} (CI=true: the JupyterLab test must run)", pytrace=False)
-    pytest.skip(reason)
 
 
 def toc_notebooks() -> list[str]:
@@ -211,22 +193,6 @@ def _free_port() -> int:
         return sock.getsockname()[1]
 
 
-@pytest.fixture(scope="session")
-def browser():
-    executable = shutil.which("chromium")
-    if executable is None:
-        _missing("Chromium not found on PATH: `apt-get install chromium` (Debian) to run these")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        # Playwright gives every launch a fresh temporary profile (user data dir).
-        browser = playwright.chromium.launch(
-            executable_path=executable, headless=True, args=CHROMIUM_ARGS
-        )
-        yield browser
-        browser.close()
-
-
 # The browser window of the test: a common laptop screen. (The WebGL of plotly's 3D figures
 # runs on the CPU here, through SwiftShader, and costs in proportion to the pixels drawn.)
 VIEWPORT = {"width": 1024, "height": 768}
@@ -241,7 +207,7 @@ class LabContext:
 
     def route(self, route):
         url = route.request.url
-        if url.startswith(("data:", "blob:")) or urlsplit(url).hostname == "127.0.0.1":
+        if stays_local(url):
             route.continue_()
         else:
             self.foreign.append(url)

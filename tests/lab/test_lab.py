@@ -22,9 +22,10 @@ from __future__ import annotations
 import re
 import time
 import warnings
-from urllib.parse import quote, urlsplit
+from urllib.parse import quote
 
 import pytest
+from chromium import stays_local
 
 OPEN_TIMEOUT_MS = 60_000
 RUN_TIMEOUT_MS = 150_000
@@ -150,7 +151,7 @@ class Visit:
         return self.lab_context.foreign[self.foreign_before:] + self.sockets
 
     def _websocket(self, socket):
-        if urlsplit(socket.url).hostname != "127.0.0.1":
+        if not stays_local(socket.url):
             self.sockets.append(socket.url)
 
     def _console_message(self, message):

@@ -175,22 +175,11 @@ def arm_slider_figure(
         raise ValueError("values_deg is empty: give the slider positions in degrees")
     q = np.repeat(q0[None, :], values.size, axis=0)
     q[:, index] = np.deg2rad(values)
-    frames = robot.frames(q)
-    flanges = robot.fk(q)
-    states = [
-        arm_traces(robot, q[k], axis_length=axis_length, frames=frames[k], flange=flanges[k])
-        for k in range(values.size)
-    ]
-    points = np.concatenate([frames[:, :, :3, 3].reshape(-1, 3), flanges[:, :3, 3]])
     name = robot.joint_names[index]
-    active = int(np.argmin(np.abs(values - np.rad2deg(q0[index]))))
-    title = f"{robot.name}: move {name}" if title is None else title
-    return slider_figure(
-        states,
-        [f"{v:g}" for v in values],
-        layout=scene_layout(cube_ranges(points), height, title),
-        prefix=f"{name} (deg) = ",
-        active=active,
+    return configurations_figure(
+        robot, [(f"{v:g}", q[k]) for k, v in enumerate(values)], axis_length=axis_length,
+        height=height, title=f"{robot.name}: move {name}" if title is None else title,
+        prefix=f"{name} (deg) = ", active=int(np.argmin(np.abs(values - np.rad2deg(q0[index])))),
     )
 
 
@@ -202,14 +191,15 @@ def configurations_figure(
     height: int = DEFAULT_HEIGHT + 90,
     title: str | None = None,
     prefix: str = "",
+    active: int = 0,
 ) -> go.Figure:
     """``robot`` at each of ``configurations``, one at a time, chosen with a plotly slider.
 
     ``configurations`` is a sequence of ``(label, q)`` pairs, ``q`` of shape (n,) in
     radians (metres for prismatic joints); ``label`` is the slider's tick text, shown after
-    ``prefix``. The view box (metres, base frame) holds every configuration, so the arm's
-    moves between them are seen to scale. Works in the static book (no kernel); see
-    :func:`slider_figure`.
+    ``prefix``; the slider starts at ``configurations[active]``. The view box (metres, base
+    frame) holds every configuration, so the arm's moves between them are seen to scale.
+    Works in the static book (no kernel); see :func:`slider_figure`.
 
     >>> import numpy as np
     >>> from dhkin import load_robot
@@ -235,7 +225,7 @@ def configurations_figure(
     points = np.concatenate([frames[:, :, :3, 3].reshape(-1, 3), flanges[:, :3, 3]])
     title = f"{robot.name}" if title is None else title
     return slider_figure(states, labels, layout=scene_layout(cube_ranges(points), height, title),
-                         prefix=prefix)
+                         prefix=prefix, active=active)
 
 
 def interactive_arm(
