@@ -22,8 +22,9 @@ MAX_LINES = 650
 
 #: Layers, bottom first: a module may import its own layer and the layers before it.
 LAYERS = [
-    {"model"},
+    {"tolerances"},
     {"spatial"},
+    {"model"},
     {"_kernels", "kinematics"},
     {"jacobian"},
     {"robot"},
