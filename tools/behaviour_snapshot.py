@@ -105,7 +105,8 @@ def same(a, b, trail="") -> list[str]:
     if isinstance(a, list) and isinstance(b, list):
         if len(a) != len(b):
             return [f"{trail}: length {len(a)} -> {len(b)}"]
-        return [d for i, (x, y) in enumerate(zip(a, b, strict=True)) for d in same(x, y, f"{trail}[{i}]")]
+        pairs = enumerate(zip(a, b, strict=True))
+        return [d for i, (x, y) in pairs for d in same(x, y, f"{trail}[{i}]")]
     if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not (
             isinstance(a, bool) or isinstance(b, bool)):
         if math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-9) or (a != a and b != b):
