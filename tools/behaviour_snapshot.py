@@ -10,7 +10,8 @@ A refactoring must not change answers. Run this before and after it:
 whose default task is not square), ``dhkin distance ARM --at ... --json`` at three seeded
 configurations and on a seeded 40-row path, and ``dhkin ik ARM --target-of ... --json`` at
 three seeded configurations (arms without a closed form record the CLI's one-line error).
-Wall-clock fields (``seconds``, ``elapsed``...) are dropped. ``compare`` prints every file
+Wall-clock fields (``seconds``, ``seconds_exact``, ``elapsed``...) are dropped (two saves of
+the same code then compare equal). ``compare`` prints every file
 whose JSON differs (numbers compared to a relative 1e-9) and exits 1 if any does.
 """
 
@@ -59,7 +60,8 @@ def run(argv: list[str]) -> object:
 
 def strip_timing(value):
     if isinstance(value, dict):
-        return {k: strip_timing(v) for k, v in value.items() if k not in TIMING_KEYS}
+        return {k: strip_timing(v) for k, v in value.items()
+                if k not in TIMING_KEYS and not k.startswith("seconds")}
     if isinstance(value, list):
         return [strip_timing(v) for v in value]
     return value
