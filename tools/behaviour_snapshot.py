@@ -125,7 +125,8 @@ def compare(old: Path, new: Path) -> int:
             print(f"{before.name}: missing in {new}")
             differing += 1
             continue
-        diffs = same(json.loads(before.read_text()), json.loads(after.read_text()))
+        diffs = same(strip_timing(json.loads(before.read_text())),
+                     strip_timing(json.loads(after.read_text())))
         if diffs:
             differing += 1
             print(f"{before.name}: {len(diffs)} differences")
