@@ -12,7 +12,7 @@ PACKAGE = Path(dhkin.singularities.__file__).parent
 MODULES = sorted(PACKAGE.glob("*.py"))
 #: the layers of dhkin below the package that it may import
 BELOW = {"model", "model.dh", "model.snap", "spatial", "kinematics", "jacobian", "measures",
-         "robot"}
+         "robot", "tolerances"}
 
 
 def imports(path):

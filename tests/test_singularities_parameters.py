@@ -13,7 +13,8 @@ import sympy as sp
 from dhkin import load_robot
 from dhkin.cli import main
 from dhkin.singularities import analyse
-from dhkin.singularities.parameters import abbreviated, symbolic_table
+from dhkin.singularities.notation import abbreviated
+from dhkin.singularities.parameters import symbolic_table
 
 SIX_JOINT = ["our", "ur5", "puma560", "wam6", "wam6_listing"]
 CANCELLED = {"our": ("d2", "d3", "d4", "d6"), "ur5": ("d1", "d4", "d6"),

@@ -22,8 +22,7 @@ from .model.dh import point_name
 from .model.files import InputFileError, read_bounded
 from .model.paths import MAX_PATH_BYTES, read_path
 from .robot import Robot, RobotFileError, load_robot, shipped_robots
-from .singularities import analyse, report_text
-from .singularities.parameters import symbolic_text
+from .singularities import analyse, report_text, symbolic_text
 from .singularities.proximity import distance, path_distances
 
 #: Largest pose file (JSON) the CLI reads, in bytes; a 4x4 matrix needs well under 1 KiB.

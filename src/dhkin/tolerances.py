@@ -57,3 +57,73 @@ def length_tolerance(relative: float, scale: float) -> float:
     2e-09
     """
     return relative * scale
+
+
+# --- singularities (the exact pipeline: dhkin.singularities, dhkin.zerosets) ----------------
+
+__all__ += [
+    "TASK_ROW_ZERO", "CONSTANT_MATCH", "FACTOR_ZERO", "FACTOR_VANISHING", "FACTOR_CONVERGED",
+    "REFINED_RESIDUAL", "HALF_ANGLE_ZERO", "REAL_ROOT", "NEWTON_STEP", "SEARCH_SINGULAR",
+    "DESCENT_SINGULAR", "GRADIENT_RANK", "LSTSQ_RCOND", "ROOT_ANGLE", "SWEEP_STEP_DEG",
+]
+
+#: A row of J is identically zero when its largest entry over a few random configurations
+#: is below this times the largest entry of J there (a dimensionless ratio).
+TASK_ROW_ZERO = 1e-12
+
+#: Two exact constants are compared exactly (``sympy.simplify``) only when their complex
+#: values agree to within this (absolute; the constants are cosines, sines and lengths of
+#: order one).
+CONSTANT_MATCH = 1e-12
+
+#: A factor in canonical form (largest coefficient +1, so dimensionless and of order one) is
+#: zero at a configuration when its value there is below this.
+FACTOR_ZERO = 1e-10
+
+#: A factor in canonical form counts as vanishing at a point of the numeric search for
+#: rank-deficient configurations of a redundant arm when its value is below this (the
+#: search's points are only as good as its descent).
+FACTOR_VANISHING = 1e-5
+
+#: Gauss-Newton steps onto the common zeros of factors stop when every factor value
+#: (canonical form, dimensionless) is below this.
+FACTOR_CONVERGED = 1e-14
+
+#: A point refined onto the common zeros of factors replaces the search's witness when the
+#: largest factor value there (canonical form, dimensionless) is below this.
+REFINED_RESIDUAL = 1e-12
+
+#: A coefficient of a half-angle polynomial below this times its largest coefficient is
+#: zero (its degree drops: a root at ``theta = pi``).
+HALF_ANGLE_ZERO = 1e-14
+
+#: A root ``t`` of a half-angle polynomial is real when ``|Im t|`` is below this times
+#: ``max(1, |t|)``.
+REAL_ROOT = 1e-7
+
+#: Newton steps on a factor (rad) stop when the step is below this.
+NEWTON_STEP = 1e-16
+
+#: A descent of the numeric search for rank-deficient configurations counts as having
+#: found one when the smallest singular value of the task rows of J at its end (units of J)
+#: is below this.
+SEARCH_SINGULAR = 1e-8
+
+#: A descent of the smallest singular value (units of J) stops below this.
+DESCENT_SINGULAR = 1e-12
+
+#: The rank of the factors' gradients (per radian, canonical forms) at a witness counts
+#: the singular values above this, for the dimension of a singular set.
+GRADIENT_RANK = 1e-6
+
+#: ``rcond`` of the least-squares (minimum-norm) Gauss-Newton step onto common zeros of
+#: factors: singular values of the gradients below this times the largest are dropped.
+LSTSQ_RCOND = 1e-10
+
+#: Two roots of a factor in one joint (rad) found by different routes (the half-angle
+#: polynomial, the check of ``theta = pi``) are the same root when closer than this.
+ROOT_ANGLE = 1e-9
+
+#: A sampled zero curve whose x steps (deg) equal the sweep's step to within this was
+#: traced by sweeping x.
+SWEEP_STEP_DEG = 1e-5

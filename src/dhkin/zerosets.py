@@ -12,6 +12,7 @@ import sympy as sp
 
 from .robot import Robot
 from .singularities import FactorSolver, TrigVariables
+from .tolerances import ROOT_ANGLE, SWEEP_STEP_DEG, ZERO
 
 __all__ = ["expression_function", "determinant_grid", "wrap_polyline", "zero_curves",
            "zeros_along", "kind_name", "angle_text"]
@@ -132,7 +133,7 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
             for curve in raw:
                 curve = np.asarray(curve, dtype=float)
                 delta = np.abs(np.diff(curve, axis=0))
-                sweeps_x = np.allclose(delta[:, 0], step, atol=1e-5)
+                sweeps_x = np.allclose(delta[:, 0], step, atol=SWEEP_STEP_DEG)
                 keep = delta[:, 1] <= delta[:, 0] if sweeps_x else delta[:, 0] < delta[:, 1]
                 # runs of kept segments -> polylines
                 edges = np.flatnonzero(np.diff(np.concatenate([[0], keep.astype(int), [0]])))
@@ -190,8 +191,8 @@ def zeros_along(robot: Robot, factors, variable, q) -> list[tuple[float, object]
         # the half-angle substitution loses a root at pi when the degree drops; check it
         at_pi = q.copy()
         at_pi[robot.joint_index(variable)] = np.pi
-        if abs(solver.value(at_pi)) < 1e-12 and not any(abs(abs(a) - np.pi) < 1e-9
-                                                        for a in roots):
+        near_pi = any(abs(abs(a) - np.pi) < ROOT_ANGLE for a in roots)
+        if abs(solver.value(at_pi)) < ZERO and not near_pi:
             roots.append(float(np.pi))
         found += [(a, factor) for a in roots]
     return sorted(found, key=lambda pair: pair[0])

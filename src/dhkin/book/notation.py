@@ -5,7 +5,8 @@ of the paper's printed expressions in the paper's own order (:func:`printed_late
 
 Readers of Siciliano et al. or Craig expect ``c_1``, ``s_{23}``; sympy prints
 ``\\cos{\\left(\\theta_{2} + \\theta_{3} \\right)}``. :func:`short_trig` swaps every sine and
-cosine of a sum of joint variables (each with coefficient 1) for a symbol with that name;
+cosine of a sum of joint variables (each with coefficient 1) for a symbol with that name
+(the package's one printer of these names, :mod:`dhkin.singularities.notation`);
 :func:`short_latex` prints the result. Only the printing changes: the expression is not
 simplified or expanded.
 """
@@ -17,26 +18,21 @@ import math
 import sympy as sp
 from sympy.parsing.sympy_parser import parse_expr
 
+from ..singularities.notation import abbreviate
+
 __all__ = ["short_trig", "short_latex", "power_latex", "sci_latex", "printed_latex"]
 
 
 def short_trig(expr, symbols):
     """``expr`` (sympy expression or Matrix) with ``sin``/``cos`` of sums of ``symbols``
-    (the joint variables, joint 1 first) replaced by symbols ``s_{ij...}``/``c_{ij...}``.
+    (the joint variables, joint 1 first) replaced by symbols ``s_{ij...}``/``c_{ij...}``:
+    :func:`dhkin.singularities.notation.abbreviate`, the one printer of these names.
 
     >>> t1, t2 = sp.symbols("theta1 theta2")
     >>> short_trig(sp.sin(t1) + 2 * sp.cos(t1 + t2), [t1, t2])
     2*c_{12} + s_{1}
     """
-    index = {symbol: k for k, symbol in enumerate(symbols, 1)}
-    mapping = {}
-    for function in sp.sympify(expr).atoms(sp.sin, sp.cos):
-        terms = sp.Add.make_args(sp.expand(function.args[0]))
-        if all(term in index for term in terms):
-            name = "".join(str(index[t]) for t in sorted(terms, key=index.get))
-            letter = "s" if function.func is sp.sin else "c"
-            mapping[function] = sp.Symbol(f"{letter}_{{{name}}}")
-    return expr.xreplace(mapping)
+    return abbreviate(expr, latex=True, symbols=list(symbols))
 
 
 def short_latex(expr, symbols) -> str:

@@ -22,7 +22,8 @@ from IPython.display import Markdown
 
 from ..robot import Robot, load_robot
 from ..singularities import SingularityAnalysis, analyse
-from ..singularities.parameters import abbreviated, with_symbolic_parameters
+from ..singularities.notation import abbreviated
+from ..singularities.parameters import with_symbolic_parameters
 from ..viz import arm_slider_figure, configurations_figure, determinant_map_figure
 from ..zerosets import zero_curves
 from .tables import dh_table

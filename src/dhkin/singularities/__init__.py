@@ -16,17 +16,20 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 * :mod:`~dhkin.singularities.exact`: J in a middle link frame, the determinant and its
   factors, with the proofs that this gives det J (frame and reference-point invariance,
   the decoupling of a spherical wrist).
+* :mod:`~dhkin.singularities.notation`: the printing of DH symbols (``c23``, ``a_{2}``).
 * :mod:`~dhkin.singularities.result`: the result records and their JSON form.
 * :mod:`~dhkin.singularities.solve`: exact one-variable solutions, :class:`FactorSolver`
   (numeric roots, zero-set samples, curves).
+* :mod:`~dhkin.singularities.factored`: the matrices whose determinants are factored
+  (det J, the wrist blocks, the maximal minors) and their factorisation into blocks.
 * :mod:`~dhkin.singularities.classify`: wrist, elbow, shoulder or other, and the sentence
-  saying why.
+  saying why; :mod:`~dhkin.singularities.naming`: a factor named from its zeros.
 * :mod:`~dhkin.singularities.verify`: the SVD check.
-* :mod:`~dhkin.singularities.redundant`: the 7-joint case.
-* :mod:`~dhkin.singularities.analysis`: :func:`analyse`, the pipeline.
-* :mod:`~dhkin.singularities.report`: :func:`report_text`.
+* :mod:`~dhkin.singularities.redundant`: the 7-joint case, in named steps.
 * :mod:`~dhkin.singularities.parameters`: det J in DH symbols (``a2``, ``d5``, ...), for
   ``analyse(robot, parameters="symbolic")``.
+* :mod:`~dhkin.singularities.analysis`: :func:`analyse`, the pipeline.
+* :mod:`~dhkin.singularities.report`: :func:`report_text` and :func:`symbolic_text`.
 * :mod:`~dhkin.singularities.proximity`: :func:`distance` (joint degrees from ``q`` to each
   singularity) and :func:`path_distances`.
 
@@ -40,7 +43,7 @@ from .analysis import analyse
 from .classify import KINDS
 from .exact import jacobian_in_frame
 from .proximity import distance, path_distances
-from .report import report_text
+from .report import report_text, symbolic_text
 from .result import (
     Condition,
     Factor,
@@ -48,6 +51,7 @@ from .result import (
     SearchSummary,
     SingularityAnalysis,
     Survival,
+    SymbolicParameters,
     Verification,
 )
 from .solve import FactorSolver
@@ -64,6 +68,8 @@ __all__ = [
     "jacobian_in_frame",
     "analyse",
     "report_text",
+    "symbolic_text",
+    "SymbolicParameters",
     "KINDS",
     "FactorSolver",
     "TrigVariables",

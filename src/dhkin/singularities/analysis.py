@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -30,101 +31,37 @@ import sympy as sp
 from ..model.dh import point_name
 from ..model.snap import snapped_table
 from ..robot import Robot
-from .classify import classify, generic_wrist_pairs
-from .exact import (
-    TASK_ROWS,
-    ExactConstants,
-    canonical_form,
-    exact_determinant,
-    factor_polynomial,
-    task_jacobian,
-    task_rows,
-    wrist_blocks,
-)
-from .parameters import with_symbolic_parameters
+from ..tolerances import SINGULAR_VALUE, TASK_ROW_ZERO
+from .classify import generic_wrist_pairs
+from .exact import TASK_ROWS, ExactConstants, canonical_form, exact_determinant, task_rows
+from .factored import NormalisedFactor, determinant_pieces, factored_determinant
+from .naming import name_factor, one_variable_solutions
+from .parameters import PARAMETER_MODES, with_symbolic_parameters
 from .redundant import analyse_redundant
 from .result import Factor, SingularityAnalysis
-from .solve import FactorSolver, Sampler, exact_solutions
+from .solve import FactorSolver, Sampler
 from .trigpoly import TrigVariables
 from .verify import verify
 
-__all__ = ["analyse"]
+__all__ = ["analyse", "default_task", "AnalysisSetup", "ANALYSED_POINTS"]
 
 #: The reference points :func:`analyse` names in its result.
 ANALYSED_POINTS = ("flange", "wrist-center")
 
+#: How many points of a zero set in several variables are sampled to name and check it.
+ZERO_SET_SAMPLES = 6
 
-def _build_factors(robot, raw_factors, variables, constants, sampler, block=None,
-                   progress=None) -> tuple[list[Factor], sp.Expr, float]:
-    """Turn (polynomial, multiplicity) pairs into named, solved, verified :class:`Factor`s.
 
-    Returns the factors, the product of the scales taken out by
-    :func:`~dhkin.singularities.exact.canonical_form` (to each multiplicity), and the
-    seconds spent on numeric work (sampling, naming, verification, curves), so that the
-    exact part can be timed apart.
-    """
-    check_seconds = 0.0
-    factors, scale_total = [], sp.Integer(1)
-    generic_pairs = generic_wrist_pairs(robot, sampler.random_configuration())
-    rows = sampler.rows
-    for polynomial, multiplicity in raw_factors:
-        expression, scale = canonical_form(polynomial, variables, constants)
-        scale_total *= scale ** multiplicity
-        symbols = tuple(s for s in robot.symbols if s in expression.free_symbols)
-        clock = time.perf_counter()
-        solver = FactorSolver(expression, robot, variables,
-                              polynomial=constants.restore(polynomial) / scale)
-        samples, solutions, zero_set = [], {}, None
-        if len(symbols) == 1:
-            k = robot.symbols.index(symbols[0])
-            exact_clock = time.perf_counter()
-            solutions = {symbols[0]: exact_solutions(expression, symbols[0], robot.joints[k],
-                                                     variables)}
-            clock += time.perf_counter() - exact_clock  # solving exactly is exact work
-            if solutions[symbols[0]]:
-                q = sampler.random_configuration()
-                q[k] = float(solutions[symbols[0]][0])
-                samples = [q]
-        else:
-            for _ in range(6):
-                q = solver.sample_zero(sampler)
-                if q is not None:
-                    samples.append(q)
-            x, y = symbols[0], symbols[1]
-            fixed = {s: 0.0 for s in symbols[2:]}
-            zero_set = {
-                "variables": [str(x), str(y)],
-                "fixed_deg": {str(s): 0.0 for s in fixed},
-                "curves_deg": solver.curves(x, y, fixed, sampler.lower, sampler.upper),
-            }
-        if samples:
-            named = classify(robot, samples[0], generic_pairs, None, rows)
-            kind, description = named.kind, named.description
-            if len(samples) > 1:  # one zero set may hold several kinds: name every sample
-                kinds = [classify(robot, q, generic_pairs, None, rows).kind for q in samples]
-                counts = {k: kinds.count(k) for k in dict.fromkeys(kinds)}
-                if len(counts) > 1:
-                    listed = ", ".join(f"{k} at {m}" for k, m in counts.items())
-                    description = (f"several kinds on this zero set ({listed} of the "
-                                   f"{len(samples)} sampled points); at the first: "
-                                   + description)
-        else:
-            kind, description = "other", "no real solution inside the joint limits"
-            outside = solver.sample_zero(sampler.full_turns())
-            if outside is not None:  # named by its geometry at a zero outside the limits
-                named = classify(robot, outside, generic_pairs, None, rows)
-                kind = named.kind
-                description = (named.description + "; no zero inside the joint limits (named "
-                               "at a zero outside them)")
-        verification = verify(solutions, sampler, samples)
-        check_seconds += time.perf_counter() - clock
-        factors.append(Factor(expression=expression, variables=symbols, kind=kind,
-                              description=description, multiplicity=int(multiplicity),
-                              block=block, solutions=solutions, zero_set=zero_set,
-                              verification=verification))
-        if progress:
-            progress(f"factor {sp.sstr(expression)}: {kind}")
-    return factors, scale_total, check_seconds
+@dataclass(frozen=True)
+class AnalysisSetup:
+    """What the analysis of one arm starts from: the arm (constants snapped unless
+    ``exact_floats``), the reference point named in the result, the task rows (0..5) and
+    the notes so far."""
+
+    robot: Robot
+    point: str
+    rows: tuple[int, ...]
+    notes: tuple[str, ...]
 
 
 def _analysed_point(point) -> str:
@@ -142,13 +79,18 @@ def _analysed_point(point) -> str:
 def default_task(robot: Robot, seed: int = 0) -> tuple[int, ...]:
     """The rows (0..5 of ``[vx, vy, vz, wx, wy, wz]``) of the base-frame flange J that are
     not identically zero: checked at three random configurations inside the limits (a row
-    that vanishes there is zero everywhere but on a set of measure zero; J is analytic)."""
+    that vanishes there is zero everywhere but on a set of measure zero; J is analytic).
+
+    >>> from dhkin import load_robot
+    >>> default_task(load_robot("planar2r"))
+    (0, 1, 5)
+    """
     sampler = Sampler(robot, seed + 1)
     size = np.zeros(6)
     for _ in range(3):
         size = np.maximum(size, np.abs(robot.jacobian(sampler.random_configuration())).max(
             axis=1))
-    return tuple(int(r) for r in np.flatnonzero(size > 1e-12 * max(size.max(), 1e-300)))
+    return tuple(int(r) for r in np.flatnonzero(size > TASK_ROW_ZERO * size.max()))
 
 
 def _check_task(robot: Robot, rows: tuple[int, ...], seed: int) -> None:
@@ -156,13 +98,137 @@ def _check_task(robot: Robot, rows: tuple[int, ...], seed: int) -> None:
     independent motions than ``min(rows, joints)``: the arm can never reach the task."""
     sampler = Sampler(robot, seed + 2, rows)
     rank = max(np.linalg.matrix_rank(sampler.jacobian(sampler.random_configuration()),
-                                     tol=1e-9) for _ in range(3))
+                                     tol=SINGULAR_VALUE) for _ in range(3))
     if rank < min(len(rows), robot.n):
         reach = ", ".join(TASK_ROWS[r] for r in default_task(robot, seed))
         raise ValueError(
             f"task {','.join(TASK_ROWS[r] for r in rows)} is wider than {robot.name} can "
             f"reach: its {len(rows)} rows have rank {rank} at every configuration "
             f"({robot.n} joint{'s' if robot.n != 1 else ''}; rows that can move: {reach})")
+
+
+def setup(robot: Robot, point: str = "flange", seed: int = 0,
+          task: str | list | tuple | None = None, exact_floats: bool = False) -> AnalysisSetup:
+    """Check the arguments of :func:`analyse` and prepare the arm: the reference point (the
+    flange, with a note, when a wrist centre is asked of an arm without one), the constants
+    snapped to simple exact values (with a note each) unless ``exact_floats``, and the task
+    rows (default :func:`default_task`), checked to be reachable."""
+    notes = []
+    point = _analysed_point(point)
+    if point == "wrist-center" and not robot.has_spherical_wrist:
+        notes.append(f"{robot.name} has no wrist centre: its last three joint axes do not meet "
+                     "in one point, so J does not decouple; det J is factored whole (it is the "
+                     "same for every reference point)")
+        point = "flange"
+    if robot.n < 1:
+        raise ValueError(f"{robot.name} has no joints: nothing to analyse")
+    if not exact_floats:
+        robot, snaps = snapped_table(robot)
+        notes += [snap.note() for snap in snaps]
+    rows = task_rows(task) if task is not None else default_task(robot, seed)
+    _check_task(robot, rows, seed)
+    return AnalysisSetup(robot, point, rows, tuple(notes))
+
+
+def _zeros_of(robot: Robot, factor: NormalisedFactor, solver: FactorSolver, solutions: dict,
+              sampler: Sampler) -> list[np.ndarray]:
+    """Configurations inside the limits where ``factor`` vanishes: one at its first exact
+    solution (a factor in one variable), or up to :data:`ZERO_SET_SAMPLES` sampled points
+    of its zero set."""
+    if solutions:
+        (symbol, values), = solutions.items()
+        if not values:
+            return []
+        q = sampler.random_configuration()
+        q[robot.symbols.index(symbol)] = float(values[0])
+        return [q]
+    samples = [solver.sample_zero(sampler) for _ in range(ZERO_SET_SAMPLES)]
+    return [q for q in samples if q is not None]
+
+
+def _zero_set(solver: FactorSolver, symbols, sampler: Sampler) -> dict:
+    """The sampled curves of a factor in several variables in the plane of its first two
+    (the others at 0), degrees: :attr:`dhkin.singularities.Factor.zero_set`."""
+    x, y = symbols[0], symbols[1]
+    fixed = {s: 0.0 for s in symbols[2:]}
+    return {"variables": [str(x), str(y)], "fixed_deg": {str(s): 0.0 for s in fixed},
+            "curves_deg": solver.curves(x, y, fixed, sampler.lower, sampler.upper)}
+
+
+def _named_factor(robot: Robot, factor: NormalisedFactor, variables: TrigVariables,
+                  sampler: Sampler, generic_pairs) -> tuple[Factor, float]:
+    """One factor solved (exactly in one variable), named and checked by the SVD; and the
+    seconds of numeric work (all but the exact solving)."""
+    clock = time.perf_counter()
+    expression = factor.form
+    symbols = tuple(s for s in robot.symbols if s in expression.free_symbols)
+    solver = FactorSolver(expression, robot, variables, polynomial=factor.polynomial)
+    exact_clock = time.perf_counter()
+    solutions = one_variable_solutions(robot, expression, variables)
+    clock += time.perf_counter() - exact_clock  # solving exactly is exact work
+    samples = _zeros_of(robot, factor, solver, solutions, sampler)
+    zero_set = None if len(symbols) == 1 else _zero_set(solver, symbols, sampler)
+    kind, description = name_factor(
+        robot, samples, lambda: solver.sample_zero(sampler.full_turns()), generic_pairs,
+        None, sampler.rows)
+    verification = verify(solutions, sampler, samples)
+    named = Factor(expression=expression, variables=symbols, kind=kind,
+                   description=description, multiplicity=factor.multiplicity,
+                   block=factor.block, solutions=solutions, zero_set=zero_set,
+                   verification=verification)
+    return named, time.perf_counter() - clock
+
+
+def _named_factors(robot: Robot, blocks, factors: tuple[NormalisedFactor, ...],
+                   variables: TrigVariables, sampler: Sampler,
+                   progress) -> tuple[list[Factor], float]:
+    """Every factor named, block by block (``blocks``: the names of the determinants, None
+    for det J whole; the generic parallel axes drawn once per block); and the seconds of
+    numeric work."""
+    named, seconds = [], 0.0
+    for name in blocks:
+        block = name.replace("det_", "") if name else None
+        generic_pairs = generic_wrist_pairs(robot, sampler.random_configuration())
+        for factor in (f for f in factors if f.block == block):
+            one, spent = _named_factor(robot, factor, variables, sampler, generic_pairs)
+            named.append(one)
+            seconds += spent
+            if progress:
+                progress(f"factor {sp.sstr(one.expression)}: {one.kind}")
+    return named, seconds
+
+
+def _square_analysis(start: AnalysisSetup, progress, seed: int,
+                     started: float) -> SingularityAnalysis:
+    """:func:`analyse` for as many task rows as joints: det J factored (in blocks for a
+    spherical wrist), each factor named and verified."""
+    robot, rows, notes = start.robot, start.rows, list(start.notes)
+    variables, constants = TrigVariables.of(robot), ExactConstants()
+    sampler = Sampler(robot, seed, rows)
+    decoupled = robot.has_spherical_wrist and len(rows) == 6
+    if decoupled:
+        notes.append("the last three axes meet at the wrist centre (origin of frame "
+                     f"{robot.wrist_center_frame}); with it as reference point J12 = 0 "
+                     "exactly, so det J = det J11 * det J22")
+    pieces = determinant_pieces(robot, rows, variables, constants, decoupled)
+    determinants = {name: exact_determinant(m, as_poly=True) for name, m in pieces.items()}
+    if progress:
+        progress("block determinants computed" if decoupled else "determinant computed")
+    factored = factored_determinant(determinants, variables, constants,
+                                    lambda p: canonical_form(p, variables, constants))
+    factors, check_seconds = _named_factors(robot, tuple(determinants), factored.factors,
+                                            variables, sampler, progress)
+    constant = sp.radsimp(sp.simplify(factored.constant))
+    determinant = sp.Mul(constant, *[f.expression ** f.multiplicity for f in factors])
+    if constant != 1:
+        factors.insert(0, Factor(expression=constant, variables=(), kind="other",
+                                 description="constant factor: never zero"))
+    total = time.perf_counter() - started
+    return SingularityAnalysis(robot=robot, point=start.point, determinant=determinant,
+                               constant=constant, factors=factors, blocks=factored.blocks,
+                               decoupled=decoupled, notes=notes, seconds=total,
+                               seconds_exact=total - check_seconds,
+                               task=tuple(TASK_ROWS[r] for r in rows))
 
 
 def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None] | None = None,
@@ -190,11 +256,13 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
         (:mod:`dhkin.singularities.redundant`).
     exact_floats : bool
         Keep float-like constants as written (exact rationals). By default a constant
-        within a relative 1e-9 of a simple exact value (``pi/2``, ``sqrt(2)/2``, 0, ...) is
-        snapped to it (:func:`dhkin.model.snap.snapped_table`) and a note names it.
+        within a relative :data:`~dhkin.tolerances.SNAP` of a simple exact value
+        (``pi/2``, ``sqrt(2)/2``, 0, ...) is snapped to it
+        (:func:`dhkin.model.snap.snapped_table`) and a note names it.
     parameters : "numeric" or "symbolic"
         "symbolic" adds the determinant in DH symbols (``a2``, ``d5``, ...) as ``symbolic``
-        (:func:`dhkin.singularities.parameters.symbolic_parameters`).
+        (:func:`dhkin.singularities.parameters.symbolic_parameters`), computed after the
+        numeric analysis and checked against it.
 
     >>> from dhkin import load_robot
     >>> result = analyse(load_robot("our"))
@@ -203,70 +271,13 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
     >>> result.factor("elbow")[0].equation, result.factor("elbow")[0].solutions_deg
     ('sin(theta3) = 0', {'theta3': [0.0, 180.0]})
     """
-    if parameters != "numeric":
-        return with_symbolic_parameters(
-            analyse(robot, point, progress, seed, task, exact_floats), parameters)
+    if parameters not in PARAMETER_MODES:
+        raise ValueError(f"unknown parameters {parameters!r}: use 'numeric' or 'symbolic'")
     started = time.perf_counter()
-    notes = []
-    point = _analysed_point(point)
-    if point == "wrist-center" and not robot.has_spherical_wrist:
-        notes.append(f"{robot.name} has no wrist centre: its last three joint axes do not meet "
-                     "in one point, so J does not decouple; det J is factored whole (it is the "
-                     "same for every reference point)")
-        point = "flange"
-    if robot.n < 1:
-        raise ValueError(f"{robot.name} has no joints: nothing to analyse")
-    if not exact_floats:
-        robot, snaps = snapped_table(robot)
-        notes += [snap.note() for snap in snaps]
-    rows = task_rows(task) if task is not None else default_task(robot, seed)
-    _check_task(robot, rows, seed)
-    names = tuple(TASK_ROWS[r] for r in rows)
-    if len(rows) != robot.n:
-        return analyse_redundant(robot, point, notes, progress, seed, started, rows)
-    variables = TrigVariables.of(robot)
-    constants = ExactConstants()
-    sampler = Sampler(robot, seed, rows)
-    check_seconds = 0.0
-    blocks = None
-    decoupled = robot.has_spherical_wrist and len(rows) == 6
-    if decoupled:
-        j11, j22 = wrist_blocks(robot, variables, constants)
-        notes.append("the last three axes meet at the wrist centre (origin of frame "
-                     f"{robot.wrist_center_frame}); with it as reference point J12 = 0 "
-                     "exactly, so det J = det J11 * det J22")
-        pieces = {"det_J11": exact_determinant(j11, as_poly=True),
-                  "det_J22": exact_determinant(j22, as_poly=True)}
-        if progress:
-            progress("block determinants computed")
-        constant, factors, blocks = sp.Integer(1), [], {}
-        for name, value in pieces.items():
-            c, raw = factor_polynomial(value, variables, constants)
-            built, scale, seconds = _build_factors(robot, raw, variables, constants, sampler,
-                                                   block=name.replace("det_", ""),
-                                                   progress=progress)
-            check_seconds += seconds
-            block_constant = c * scale
-            constant *= block_constant
-            factors += built
-            blocks[name] = sp.Mul(block_constant, *[f.expression ** f.multiplicity
-                                                    for f in built])
+    start = setup(robot, point, seed, task, exact_floats)
+    if len(start.rows) != start.robot.n:
+        analysis = analyse_redundant(start.robot, start.point, start.notes, progress, seed,
+                                     started, start.rows)
     else:
-        value = exact_determinant(task_jacobian(robot, rows, variables, constants), as_poly=True)
-        if progress:
-            progress("determinant computed")
-        c, raw = factor_polynomial(value, variables, constants)
-        factors, scale, check_seconds = _build_factors(robot, raw, variables, constants,
-                                                       sampler, progress=progress)
-        constant = c * scale
-    constant = sp.radsimp(sp.simplify(constant))
-    determinant = sp.Mul(constant, *[f.expression ** f.multiplicity for f in factors])
-    listed = list(factors)
-    if constant != 1:
-        listed.insert(0, Factor(expression=constant, variables=(), kind="other",
-                                description="constant factor: never zero"))
-    total = time.perf_counter() - started
-    return SingularityAnalysis(robot=robot, point=point, determinant=determinant,
-                               constant=constant, factors=listed, blocks=blocks,
-                               decoupled=decoupled, notes=notes, seconds=total,
-                               seconds_exact=total - check_seconds, task=names)
+        analysis = _square_analysis(start, progress, seed, started)
+    return with_symbolic_parameters(analysis, parameters)

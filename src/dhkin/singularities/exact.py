@@ -54,6 +54,7 @@ import sympy as sp
 
 from ..model.dh import link_transform_cs
 from ..robot import Robot
+from ..tolerances import CONSTANT_MATCH
 from .trigpoly import (
     TrigVariables,
     determinant,
@@ -108,11 +109,11 @@ class ExactConstants:
             return value
         number = complex(value)
         for symbol, known in self.values.items():
-            # a numeric test first: simplify only what agrees to 1e-12
+            # a numeric test first: simplify only what agrees to CONSTANT_MATCH
             close = complex(known)
-            if abs(close - number) < 1e-12 and sp.simplify(known - value) == 0:
+            if abs(close - number) < CONSTANT_MATCH and sp.simplify(known - value) == 0:
                 return symbol
-            if abs(close + number) < 1e-12 and sp.simplify(known + value) == 0:
+            if abs(close + number) < CONSTANT_MATCH and sp.simplify(known + value) == 0:
                 return -symbol
         symbol = sp.Symbol(f"_k{len(self.values) + 1}")
         self.values[symbol] = value
@@ -338,6 +339,103 @@ def exact_determinant(matrix: sp.Matrix, as_poly: bool = False) -> sp.Expr | sp.
     return value if as_poly else value.as_expr()
 
 
+def _circle_squares(relations: list[sp.Expr]) -> dict[sp.Symbol, sp.Expr]:
+    """``{_k: r}`` for each relation ``_k**2 - r`` of :class:`ExactConstants`."""
+    squares = {}
+    for relation in relations:
+        (symbol,) = relation.free_symbols
+        squares[symbol] = -relation.subs(symbol, 0)
+    return squares
+
+
+def _ring_generators(expression: sp.Expr, variables: TrigVariables) -> list[sp.Symbol]:
+    """The generators of ``expression``: its ``c_k, s_k, d_k``, then the constants ``_k``."""
+    return variables.generators(expression) + sorted(
+        (g for g in expression.free_symbols if str(g).startswith("_k")), key=str)
+
+
+def _factor_list(expression: sp.Expr, variables: TrigVariables):
+    """``(constant, [(factor, multiplicity), ...])`` of an expression, over the rationals."""
+    gens = _ring_generators(expression, variables)
+    if not gens:
+        return expression, []
+    c, parts = sp.factor_list(expression, *gens)
+    return sp.Integer(1) * c, [(p.as_expr(), m) for p, m in parts]
+
+
+def _one_angle_split(polynomial: sp.Expr, variables: TrigVariables,
+                     relations: list[sp.Expr]) -> tuple[list[sp.Expr] | None, sp.Expr]:
+    """``(pieces, ratio)``: the factors in one angle that the ring splits off ``polynomial``
+    (``polynomial == ratio * prod(pieces)`` modulo the circle), or ``(None, 1)``."""
+    angles = [k for k, c in enumerate(variables.cosines)
+              if c is not None and polynomial.has(c, variables.sines[k])]
+    if len(angles) == 1:
+        c, s = variables.cosines[angles[0]], variables.sines[angles[0]]
+        if polynomial.free_symbols - {c, s}:
+            return None, sp.Integer(1)
+        split = factor_one_angle(polynomial, c, s)
+        if split is None:
+            return None, sp.Integer(1)
+        rest = reduce_circle(sp.Mul(*split), variables, relations)
+        ratio = sp.cancel(polynomial / rest) if rest != 0 else None
+        if ratio is None or ratio.free_symbols:  # pragma: no cover - the grouping is exact
+            return None, sp.Integer(1)
+        return split, ratio
+    for k in angles if len(angles) > 1 else ():
+        c, s = variables.cosines[k], variables.sines[k]
+        others = [g for g in _ring_generators(polynomial, variables) if g not in (c, s)]
+        split = split_one_variable_factor(polynomial, c, s, others, relations)
+        if split is not None:
+            return split, sp.Integer(1)
+    return None, sp.Integer(1)
+
+
+def _split_factors(constant: sp.Expr, work: list, variables: TrigVariables,
+                   relations: list[sp.Expr]) -> tuple[sp.Expr, dict[sp.Expr, int]]:
+    """Split every factor of ``work`` until none has a one-angle factor left: the constant
+    and ``{factor: multiplicity}``."""
+    work = list(work)
+    done: dict[sp.Expr, int] = {}
+    while work:
+        polynomial, multiplicity = work.pop()
+        split, ratio = _one_angle_split(polynomial, variables, relations)
+        if split is None:
+            done[polynomial] = done.get(polynomial, 0) + multiplicity
+            continue
+        constant *= ratio ** multiplicity
+        for piece in split:
+            c_piece, parts = _factor_list(reduce_circle(piece, variables, relations), variables)
+            constant *= c_piece ** multiplicity
+            work += [(p, m * multiplicity) for p, m in parts]
+    return constant, done
+
+
+def _reduced_poly(expression: sp.Poly, variables: TrigVariables, squares: dict) -> sp.Poly:
+    """A Poly reduced modulo the circle and the constants' relations, unused generators
+    dropped and the rest in the order of the expression path (so factors come out alike)."""
+    reduced = reduce_poly(expression, variables, squares)
+    if reduced.is_zero:
+        return reduced
+    reduced = reduced.exclude()
+    if reduced.is_ground:
+        return reduced
+    order = variables.generators(sp.Add(*reduced.gens)) + sorted(
+        (g for g in reduced.gens if str(g).startswith("_k")), key=str)
+    return reduced.reorder(*order)
+
+
+def _reproduces(constant, kept, reduced, variables, relations, squares) -> bool:
+    """Whether ``constant * prod(factor**multiplicity)`` is ``reduced`` modulo the circle."""
+    if isinstance(reduced, sp.Poly):
+        gens = reduced.gens
+        product = sp.Poly(constant, *gens, domain="QQ")
+        for p, m in kept:
+            product = product * sp.Poly(p, *gens, domain="QQ") ** m
+        return (reduce_poly(product, variables, squares) - reduced).is_zero
+    product = sp.Mul(constant, *[p ** m for p, m in kept])
+    return reduce_circle(product - reduced, variables, relations) == 0
+
+
 def factor_polynomial(expression: sp.Expr | sp.Poly, variables: TrigVariables,
                       constants: ExactConstants) -> tuple[sp.Expr, list[tuple[sp.Expr, int]]]:
     """Reduce, factor, split off one-angle factors, restore constants.
@@ -364,94 +462,30 @@ def factor_polynomial(expression: sp.Expr | sp.Poly, variables: TrigVariables,
     (1, [(3*c2*c3 + 2*c2*s3 + c2 + 2*c3*s2 - 3*s2*s3, 1), (c3 - 2*s3, 1)])
     """
     relations = constants.relations
-    squares = {}
-    for relation in relations:
-        (symbol,) = relation.free_symbols
-        squares[symbol] = -relation.subs(symbol, 0)
+    squares = _circle_squares(relations)
     if isinstance(expression, sp.Poly):
-        reduced_poly = reduce_poly(expression, variables, squares)
-        if reduced_poly.is_zero:
+        reduced = _reduced_poly(expression, variables, squares)
+        if reduced.is_zero:
             return sp.Integer(0), []
-        reduced_poly = reduced_poly.exclude()
-        if reduced_poly.is_ground:
-            return sp.Integer(1) * reduced_poly.LC(), []
-        # the generators in the order of the expression path, so factors come out alike
-        present = sp.Add(*reduced_poly.gens)
-        order = variables.generators(present) + sorted(
-            (g for g in reduced_poly.gens if str(g).startswith("_k")), key=str)
-        reduced_poly = reduced_poly.reorder(*order)
-        reduced = None
+        if reduced.is_ground:
+            return sp.Integer(1) * reduced.LC(), []
+        c, parts = reduced.factor_list()
+        constant, work = sp.Integer(1) * c, [(p.as_expr(), m) for p, m in parts]
     else:
         reduced = reduce_circle(expression, variables, relations)
         if reduced == 0:
             return sp.Integer(0), []
-        reduced_poly = None
-
-    def gens_of(e):
-        return variables.generators(e) + sorted(
-            (g for g in e.free_symbols if str(g).startswith("_k")), key=str)
-
-    def factor(e):
-        gens = gens_of(e)
-        if not gens:
-            return e, []
-        c, parts = sp.factor_list(e, *gens)
-        return sp.Integer(1) * c, [(p.as_expr(), m) for p, m in parts]
-
-    if reduced_poly is not None:
-        c, parts = reduced_poly.factor_list()
-        constant = sp.Integer(1) * c
-        work = [(p.as_expr(), m) for p, m in parts]
-    else:
-        constant, work = factor(reduced)
-    done: dict[sp.Expr, int] = {}
-    while work:
-        polynomial, multiplicity = work.pop()
-        angles = [k for k, c in enumerate(variables.cosines)
-                  if c is not None and polynomial.has(c, variables.sines[k])]
-        split = None
-        if len(angles) == 1:
-            c, s = variables.cosines[angles[0]], variables.sines[angles[0]]
-            if not (polynomial.free_symbols - {c, s}):
-                split = factor_one_angle(polynomial, c, s)
-                if split is not None:
-                    rest = reduce_circle(sp.Mul(*split), variables, relations)
-                    ratio = sp.cancel(polynomial / rest) if rest != 0 else None
-                    if ratio is None or ratio.free_symbols:
-                        split = None  # pragma: no cover - the grouping is exact
-                    else:
-                        constant *= ratio ** multiplicity
-        if len(angles) > 1:
-            for k in angles:
-                c, s = variables.cosines[k], variables.sines[k]
-                others = [g for g in gens_of(polynomial) if g not in (c, s)]
-                split = split_one_variable_factor(polynomial, c, s, others, relations)
-                if split is not None:
-                    break
-        if split is None:
-            done[polynomial] = done.get(polynomial, 0) + multiplicity
-            continue
-        for piece in split:
-            c_piece, parts = factor(reduce_circle(piece, variables, relations))
-            constant *= c_piece ** multiplicity
-            work += [(p, m * multiplicity) for p, m in parts]
+        constant, work = _factor_list(reduced, variables)
+    constant, done = _split_factors(constant, work, variables, relations)
     kept = []
     for polynomial, multiplicity in done.items():
         if not (polynomial.free_symbols - set(constants.values)):
             constant *= polynomial ** multiplicity
         else:
             kept.append((polynomial, multiplicity))
-    if reduced_poly is not None:
-        gens = reduced_poly.gens
-        product = sp.Poly(constant, *gens, domain="QQ")
-        for p, m in kept:
-            product = product * sp.Poly(p, *gens, domain="QQ") ** m
-        wrong = not (reduce_poly(product, variables, squares) - reduced_poly).is_zero
-    else:
-        product = sp.Mul(constant, *[p ** m for p, m in kept])
-        wrong = reduce_circle(product - reduced, variables, relations) != 0
-    if wrong:  # pragma: no cover
-        raise AssertionError("the factorization does not reproduce the determinant")
+    if not _reproduces(constant, kept, reduced, variables, relations, squares):
+        raise AssertionError(  # pragma: no cover
+            "the factorization does not reproduce the determinant")
     return constants.restore(constant), kept
 
 

@@ -30,13 +30,23 @@ whole arm (:class:`~dhkin.singularities.result.Survival`).
 from __future__ import annotations
 
 import itertools
-import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
 
 from ..robot import Robot
+from ..tolerances import (
+    DESCENT_SINGULAR,
+    FACTOR_CONVERGED,
+    FACTOR_VANISHING,
+    GRADIENT_RANK,
+    LSTSQ_RCOND,
+    REFINED_RESIDUAL,
+    SEARCH_SINGULAR,
+    SINGULAR_VALUE,
+)
 from .classify import classify, generic_wrist_pairs
 from .exact import (
     TASK_ROWS,
@@ -46,20 +56,102 @@ from .exact import (
     factor_polynomial,
     task_jacobian,
 )
-from .result import (
-    SIGMA_TOLERANCE,
-    Condition,
-    Factor,
-    Minor,
-    SearchSummary,
-    SingularityAnalysis,
-    Survival,
-)
-from .solve import FactorSolver, Sampler, common_zero, exact_solutions
+from .factored import minor_index_sets
+from .naming import degrees, factor_symbols, name_factor, one_variable_solutions
+from .result import Condition, Factor, Minor, SearchSummary, SingularityAnalysis, Survival
+from .solve import FactorSolver, Sampler, common_zero
 from .trigpoly import TrigVariables, maximal_minors
 from .verify import verify
 
-__all__ = ["analyse_redundant"]
+__all__ = ["analyse_redundant", "RedundantProblem", "FactoredMinors", "SearchOutcome",
+           "factored_minors", "common_factors", "covering_conditions", "survival",
+           "search_conditions"]
+
+#: The forward-difference step (rad) of the descents of the smallest singular value.
+DESCENT_STEP = 1e-7
+#: The descents stop when their step rate falls below this (a fraction of a Newton step).
+DESCENT_MIN_RATE = 1e-6
+#: How many random starts the numeric search descends from.
+SEARCH_STARTS = 12
+#: Not a tolerance: the floor of the squared gradient's norm a descent step divides by.
+_NO_DIVISION_BY_ZERO = 1e-30
+
+_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six"}
+
+
+@dataclass(frozen=True)
+class RedundantProblem:
+    """The task matrix of a redundant (or short) arm and its maximal minors: ``rows`` the
+    task rows (0..5), ``index_sets`` the kept rows and columns of each minor
+    (:func:`~dhkin.singularities.factored.minor_index_sets`), ``labels`` what each leaves
+    out (joint names, or task-row names when there are more rows than joints), ``wide``
+    when there are at least as many joints as rows."""
+
+    robot: Robot
+    rows: tuple[int, ...]
+    sampler: Sampler
+    index_sets: tuple[tuple[tuple[int, ...], tuple[int, ...]], ...]
+    labels: tuple[str, ...]
+    wide: bool
+
+    @classmethod
+    def of(cls, robot: Robot, rows: tuple[int, ...], seed: int) -> RedundantProblem:
+        """The problem of the task rows ``rows`` of ``robot``, numeric parts seeded."""
+        task = tuple(TASK_ROWS[r] for r in rows)
+        index_sets = tuple(minor_index_sets(len(rows), robot.n))
+        wide = robot.n >= len(rows)
+        names = robot.joint_names
+        labels = tuple(
+            ", ".join(names[c] for c in range(robot.n) if c not in kept_columns) if wide else
+            ", ".join(task[r] for r in range(len(rows)) if r not in kept_rows)
+            for kept_rows, kept_columns in index_sets)
+        return cls(robot, tuple(rows), Sampler(robot, seed, rows), index_sets, labels, wide)
+
+    @property
+    def task(self) -> tuple[str, ...]:
+        """The names of the task rows."""
+        return tuple(TASK_ROWS[r] for r in self.rows)
+
+    def columns(self, k: int) -> list[int] | None:
+        """The joints of minor ``k`` (a sub-arm) when there are more joints than rows."""
+        return list(self.index_sets[k][1]) if self.wide else None
+
+
+@dataclass(frozen=True)
+class FactoredMinors:
+    """Each minor factored: ``minors[k] = (constant, forms)`` (canonical forms, the constant
+    0 for a minor that vanishes identically), ``holders[form]`` the minors it divides, and
+    ``polynomials[form]`` the form as a polynomial in ``c_k, s_k``."""
+
+    minors: tuple[tuple[sp.Expr, tuple[sp.Expr, ...]], ...]
+    holders: dict[sp.Expr, frozenset[int]]
+    polynomials: dict[sp.Expr, sp.Expr]
+
+    @property
+    def alive(self) -> list[int]:
+        """The minors that do not vanish identically."""
+        return [k for k, (c, _) in enumerate(self.minors) if c != 0]
+
+    @property
+    def common(self) -> list[sp.Expr]:
+        """The factors that divide every minor that is not identically zero."""
+        alive = set(self.alive)
+        return [form for form, minors in self.holders.items() if alive <= minors]
+
+
+@dataclass(frozen=True)
+class SearchOutcome:
+    """The numeric search for rank-deficient configurations: the conditions read off its
+    singular points (``conditions``), the descents, how many reached a singular point and
+    how many of those an exact condition explains, the dimension sentences of conditions
+    that need a factor of every minor, and the singular points nothing explains."""
+
+    conditions: tuple[Condition, ...]
+    descents: int
+    singular: int
+    explained: int
+    described: tuple[str, ...]
+    unexplained: tuple[np.ndarray, ...]
 
 
 def _sigma_min(sampler: Sampler, q) -> float:
@@ -75,22 +167,21 @@ def _search_singular(robot: Robot, sampler: Sampler, starts: int, steps: int = 6
         rate = 0.5
         sigma = _sigma_min(sampler, q)
         for _ in range(steps):
-            h = 1e-7
+            h = DESCENT_STEP
             # the n forward differences in one batched Jacobian and SVD
             shifted = q + h * np.eye(robot.n)
             sigmas = np.linalg.svd(sampler.robot.jacobian(shifted)[:, list(sampler.rows)],
                                    compute_uv=False)[:, -1]
             gradient = (sigmas - sigma) / h
-            trial = np.clip(q - rate * sigma * gradient / max(np.dot(gradient, gradient),
-                                                                1e-30),
-                            sampler.lower, sampler.upper)
+            size = max(np.dot(gradient, gradient), _NO_DIVISION_BY_ZERO)
+            trial = np.clip(q - rate * sigma * gradient / size, sampler.lower, sampler.upper)
             trial_sigma = _sigma_min(sampler, trial)
             if trial_sigma < sigma:
                 q, sigma = trial, trial_sigma
                 rate = min(1.0, rate * 1.5)
             else:
                 rate *= 0.3
-            if sigma < 1e-12 or rate < 1e-6:
+            if sigma < DESCENT_SINGULAR or rate < DESCENT_MIN_RATE:
                 break
         found.append((q, float(sigma)))
     return found
@@ -113,21 +204,11 @@ def _refine(solvers, q, steps: int = 20):
     q = np.array(q, dtype=float)
     for _ in range(steps):
         values = np.array([s.value(q) for s in solvers])
-        if np.max(np.abs(values)) < 1e-14:
+        if np.max(np.abs(values)) < FACTOR_CONVERGED:
             break
-        step = np.linalg.lstsq(_gradients(solvers, q), -values, rcond=1e-10)[0]
+        step = np.linalg.lstsq(_gradients(solvers, q), -values, rcond=LSTSQ_RCOND)[0]
         q = q + step
     return q, float(max(abs(s.value(q)) for s in solvers))
-
-
-def _degrees(q) -> tuple[float, ...]:
-    return tuple(round(math.degrees(x), 9) for x in q)
-
-
-_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six"}
-
-#: A factor (canonical form: largest coefficient 1) counts as vanishing below this value.
-VANISHING = 1e-5
 
 
 def _minimal_cover(vanishing, values, holders, alive) -> frozenset | None:
@@ -146,59 +227,18 @@ def _minimal_cover(vanishing, values, holders, alive) -> frozenset | None:
     return frozenset(chosen)
 
 
-def minor_index_sets(rows: int, joints: int) -> list[tuple[tuple[int, ...], tuple[int, ...]]]:
-    """The ``(kept rows, kept columns)`` of every maximal minor of an ``rows x joints``
-    matrix (positions 0-based within the task rows and the joints), in the order of the
-    left-out columns (or rows) ``(0,), (1,), ...``.
-
-    >>> minor_index_sets(2, 3)
-    [((0, 1), (1, 2)), ((0, 1), (0, 2)), ((0, 1), (0, 1))]
-    """
-    size = min(rows, joints)
-    all_rows, all_columns = tuple(range(rows)), tuple(range(joints))
-    if joints >= rows:
-        return [(all_rows, tuple(c for c in all_columns if c not in out))
-                for out in itertools.combinations(all_columns, joints - size)]
-    return [(tuple(r for r in all_rows if r not in out), all_columns)
-            for out in itertools.combinations(all_rows, rows - size)]
-
-
-def analyse_redundant(robot: Robot, point: str, notes: list[str], progress=None, seed: int = 0,
-                      started: float | None = None,
-                      rows: tuple[int, ...] | None = None) -> SingularityAnalysis:
-    """The case of :func:`dhkin.singularities.analyse` where the task matrix (rows ``rows``
-    of J, 0..5, default all six) is not square (see the module docstring).
-
-    ``notes`` are the notes so far (they are extended); ``started`` the
-    ``time.perf_counter()`` at which the analysis began (default: now).
-    """
-    started = time.perf_counter() if started is None else started
-    notes = list(notes)
-    rows = tuple(range(6)) if rows is None else tuple(rows)
-    task = tuple(TASK_ROWS[r] for r in rows)
-    variables = TrigVariables.of(robot)
-    constants = ExactConstants()
-    sampler = Sampler(robot, seed, rows)
+def factored_minors(problem: RedundantProblem, variables: TrigVariables,
+                    constants: ExactConstants, progress=None) -> FactoredMinors:
+    """Every maximal minor of the task rows, computed in one cofactor expansion (they share
+    every partial minor) and factored; each factor in canonical form."""
+    robot, rows = problem.robot, problem.rows
     jac = task_jacobian(robot, rows, variables, constants)
-    names = robot.joint_names
-    index_sets = minor_index_sets(len(rows), robot.n)
-    wide = robot.n >= len(rows)
-
-    def left_out(kept_rows, kept_columns) -> str:
-        if wide:
-            return ", ".join(names[c] for c in range(robot.n) if c not in kept_columns)
-        return ", ".join(task[r] for r in range(len(rows)) if r not in kept_rows)
-
-    # each minor, factored; and for each factor (canonical form), the minors it divides
-    factored: list[tuple[int, sp.Expr, list[sp.Expr]]] = []
-    holders: dict[sp.Expr, set[int]] = {}
-    polynomials: dict[sp.Expr, sp.Expr] = {}  # each form as a polynomial in c_k, s_k
-    # all maximal minors in one cofactor expansion (they share every partial minor)
     gens = sorted(jac.free_symbols, key=str)
-    shared = maximal_minors(jac if wide else jac.T, gens) if gens else {}
-    for k, (kept_rows, kept_columns) in enumerate(index_sets):
+    shared = maximal_minors(jac if problem.wide else jac.T, gens) if gens else {}
+    minors, holders, polynomials = [], {}, {}
+    for k, (kept_rows, kept_columns) in enumerate(problem.index_sets):
         if gens:
-            key = kept_columns if wide else kept_rows
+            key = kept_columns if problem.wide else kept_rows
             value = shared.get(key, sp.Poly(0, *gens, domain="QQ"))
         else:
             value = exact_determinant(jac.extract(list(kept_rows), list(kept_columns)))
@@ -209,166 +249,222 @@ def analyse_redundant(robot: Robot, point: str, notes: list[str], progress=None,
             forms.append(form)
             holders.setdefault(form, set()).add(k)
             polynomials.setdefault(form, constants.restore(polynomial) / scale)
-        factored.append((k, c, forms))
+        minors.append((c, tuple(forms)))
         if progress:
-            progress(f"minor without {left_out(kept_rows, kept_columns)} factored")
-    exact_seconds = time.perf_counter() - started
-    alive = [k for k, c, _ in factored if c != 0]
-    zero = [left_out(*index_sets[k]) for k, c, _ in factored if c == 0]
-    if wide:
-        count = _WORDS.get(len(rows), str(len(rows)))
-        notes += [f"the minor without {out} is identically zero: the other {count} joints "
-                  f"can never move the tool in all {count} "
-                  f"{'' if len(rows) == 6 else 'task '}directions" for out in zero]
-    elif zero:
-        notes.append(f"{len(zero)} of the {len(factored)} {robot.n}x{robot.n} minors are "
-                     f"identically zero (those without the rows {'; '.join(zero)})")
+            progress(f"minor without {problem.labels[k]} factored")
+    return FactoredMinors(tuple(minors), {f: frozenset(m) for f, m in holders.items()},
+                          polynomials)
 
-    def sub_arm(k: int) -> list[int] | None:
-        """The joints of minor ``k`` (a sub-arm) when there are more joints than rows."""
-        return list(index_sets[k][1]) if wide else None
 
-    generic_pairs = generic_wrist_pairs(robot, sampler.random_configuration())
-    solvers = {form: FactorSolver(form, robot, variables, polynomials[form])
-               for form in holders}
-    common = [form for form, minors in holders.items() if set(alive) <= minors]
-    # the common factors: singular on their own; named with a 6-joint sub-arm
+def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> list[str]:
+    """The notes on the minors that vanish identically."""
+    zero = [problem.labels[k] for k, (c, _) in enumerate(factored.minors) if c == 0]
+    rows = len(problem.rows)
+    if problem.wide:
+        count = _WORDS.get(rows, str(rows))
+        return [f"the minor without {out} is identically zero: the other {count} joints "
+                f"can never move the tool in all {count} "
+                f"{'' if rows == 6 else 'task '}directions" for out in zero]
+    if zero:
+        n = problem.robot.n
+        return [f"{len(zero)} of the {len(factored.minors)} {n}x{n} minors are "
+                f"identically zero (those without the rows {'; '.join(zero)})"]
+    return []
+
+
+def common_factors(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                   variables: TrigVariables, generic_pairs) -> list[Factor]:
+    """The factors common to every minor (singular on their own), solved exactly in one
+    variable and named with the sub-arm of the first minor that is not zero."""
+    robot, sampler = problem.robot, problem.sampler
+    columns = problem.columns(factored.alive[0]) if factored.alive else None
     factors = []
-    for form in common:
-        symbols = tuple(v for v in robot.symbols if v in form.free_symbols)
-        solutions = {}
-        if len(symbols) == 1:
-            k = robot.symbols.index(symbols[0])
-            solutions = {symbols[0]: exact_solutions(form, symbols[0], robot.joints[k],
-                                                     variables)}
-        kind, description, verification = "other", "", None
+    for form in factored.common:
+        solutions = one_variable_solutions(robot, form, variables)
         sample = common_zero([solvers[form]], sampler)
-        if sample is not None:
-            named = classify(robot, sample, generic_pairs, sub_arm(alive[0]), rows)
-            kind, description = named.kind, named.description
-            verification = verify(solutions, sampler, [] if solutions else [sample])
-        else:  # no zero inside the limits: named at a zero outside them
-            outside = common_zero([solvers[form]], sampler.full_turns())
-            if outside is not None:
-                named = classify(robot, outside, generic_pairs, sub_arm(alive[0]), rows)
-                kind = named.kind
-                description = (named.description + " (its zeros lie outside the joint "
-                               "limits: named at " + ", ".join(
-                                   f"{x:.2f}" for x in _degrees(outside)) + " deg)")
-        factors.append(Factor(expression=form, variables=symbols, kind=kind,
-                              description=description, solutions=solutions,
+        kind, description = name_factor(
+            robot, [] if sample is None else [sample],
+            lambda form=form: common_zero([solvers[form]], sampler.full_turns()),
+            generic_pairs, columns, problem.rows)
+        verification = (None if sample is None else
+                        verify(solutions, sampler, [] if solutions else [sample]))
+        factors.append(Factor(expression=form, variables=factor_symbols(robot, form),
+                              kind=kind, description=description, solutions=solutions,
                               verification=verification))
-    # sets of factors that cover every non-zero minor
-    candidates = [form for form in holders if form not in common]
-    conditions = []
-    covering: list[frozenset] = []
+    return factors
+
+
+def _condition(problem: RedundantProblem, factored: FactoredMinors, ordered, q,
+               generic_pairs) -> Condition:
+    """The :class:`~dhkin.singularities.result.Condition` of the factors ``ordered`` with
+    the witness ``q`` (n,), each factor classed in the sub-arm of a minor it divides."""
+    sigma = np.linalg.svd(problem.sampler.jacobian(q), compute_uv=False)
+    kinds = tuple(classify(problem.robot, q, generic_pairs,
+                           problem.columns(min(factored.holders[f])), problem.rows).kind
+                  for f in ordered)
+    return Condition(factors=ordered, kinds=kinds, sigma_min=float(sigma[-1]),
+                     rank_drop=int(np.sum(sigma < SINGULAR_VALUE)),
+                     configuration_deg=degrees(q))
+
+
+def covering_conditions(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                        generic_pairs) -> list[Condition]:
+    """The sets of two and three factors (not common ones) that divide every minor that is
+    not zero and vanish together somewhere inside the limits; no superset of a set found."""
+    common, alive = set(factored.common), factored.alive
+    candidates = [form for form in factored.holders if form not in common]
+    conditions, covering = [], []
     for size in (2, 3):
         for combination in itertools.combinations(candidates, size):
             chosen = frozenset(combination)
             if any(c <= chosen for c in covering):
                 continue
-            if not all(any(k in holders[f] for f in chosen) for k in alive):
+            if not all(any(k in factored.holders[f] for f in chosen) for k in alive):
                 continue
             # in a fixed order (not the set's, which follows the hashes of the expressions)
             ordered = tuple(sorted(chosen, key=sp.default_sort_key))
-            sample = common_zero([solvers[f] for f in ordered], sampler)
+            sample = common_zero([solvers[f] for f in ordered], problem.sampler)
             if sample is None:
                 continue
-            sigma = np.linalg.svd(sampler.jacobian(sample), compute_uv=False)
             covering.append(chosen)
-            kinds = tuple(classify(robot, sample, generic_pairs, sub_arm(min(holders[f])),
-                                   rows).kind for f in ordered)
-            conditions.append(Condition(
-                factors=ordered, kinds=kinds,
-                sigma_min=float(sigma[-1]), rank_drop=int(np.sum(sigma < SIGMA_TOLERANCE)),
-                configuration_deg=_degrees(sample)))
-    # which 6-joint singularities survive: for each locked joint, each factor of its minor
-    survival = []
-    for locked, c, forms in factored:
-        if c == 0 or not wide:
+            conditions.append(_condition(problem, factored, ordered, sample, generic_pairs))
+    return conditions
+
+
+def survival(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+             generic_pairs) -> list[Survival]:
+    """For each locked set of joints (more joints than rows), whether each singularity of
+    the sub-arm left (a factor of its minor) stays one of the whole arm."""
+    if not problem.wide:
+        return []
+    sampler, common, found = problem.sampler, set(factored.common), []
+    for locked, (c, forms) in enumerate(factored.minors):
+        if c == 0:
             continue
-        columns = sub_arm(locked)
+        columns = problem.columns(locked)
         for form in forms:
             sample = common_zero([solvers[form]], sampler)
             if sample is None:
                 continue
             sub = np.linalg.svd(sampler.jacobian(sample)[:, columns], compute_uv=False)[-1]
-            full = _sigma_min(sampler, sample)
-            survival.append(Survival(
-                locked=left_out(*index_sets[locked]), factor=form,
-                kind=classify(robot, sample, generic_pairs, columns, rows).kind,
+            found.append(Survival(
+                locked=problem.labels[locked], factor=form,
+                kind=classify(problem.robot, sample, generic_pairs, columns, problem.rows).kind,
                 survives=form in common, sigma_min_locked=float(sub),
-                sigma_min_redundant=float(full), configuration_deg=_degrees(sample)))
-    # the numeric part: look for singular configurations the exact conditions do not explain
-    found = _search_singular(robot, sampler, starts=12)
-    explained = 0
-    singular_found = 0
-    from_search = 0
-    unexplained = []
-    described: list[str] = []
+                sigma_min_redundant=_sigma_min(sampler, sample),
+                configuration_deg=degrees(sample)))
+    return found
+
+
+def _explained(values: dict, common, conditions) -> bool:
+    """Whether a common factor or every factor of a condition vanishes (``values``: the
+    factors' absolute values at a point)."""
+    return any(values[f] < FACTOR_VANISHING for f in common) or any(
+        all(values[f] < FACTOR_VANISHING for f in condition.factors)
+        for condition in conditions)
+
+
+def search_conditions(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                      conditions: list[Condition], generic_pairs) -> SearchOutcome:
+    """The numeric part: descents to rank-deficient configurations; each one that no exact
+    condition explains gives a new condition, the factors that vanish there (a minimal set
+    covering every minor), with the point refined onto the set as its witness."""
+    robot, sampler, common = problem.robot, problem.sampler, factored.common
+    candidates = [form for form in factored.holders if form not in set(common)]
+    found = _search_singular(robot, sampler, starts=SEARCH_STARTS)
+    new, described, unexplained, singular, explained = [], [], [], 0, 0
     for q, sigma in found:
-        if sigma > 1e-8:
+        if sigma > SEARCH_SINGULAR:
             continue
-        singular_found += 1
-        values = {form: abs(solvers[form].value(q)) for form in holders}
-        if any(values[f] < VANISHING for f in common) or any(
-                all(values[f] < VANISHING for f in condition.factors)
-                for condition in conditions):
+        singular += 1
+        values = {form: abs(solvers[form].value(q)) for form in factored.holders}
+        if _explained(values, common, conditions + new):
             explained += 1
             continue
-        cover = _minimal_cover([f for f in candidates if values[f] < VANISHING], values,
-                               holders, alive)
+        cover = _minimal_cover([f for f in candidates if values[f] < FACTOR_VANISHING],
+                               values, factored.holders, factored.alive)
         if cover is None:
             unexplained.append(q)
             continue
         ordered = tuple(sorted(cover, key=sp.default_sort_key))
         refined, residual = _refine([solvers[f] for f in ordered], q)
-        if residual < 1e-12 and _sigma_min(sampler, refined) < sigma:
+        if residual < REFINED_RESIDUAL and _sigma_min(sampler, refined) < sigma:
             q = refined  # a better witness, on the set itself
-        sigma_q = np.linalg.svd(sampler.jacobian(q), compute_uv=False)
-        rank = np.linalg.matrix_rank(_gradients([solvers[f] for f in ordered], q), tol=1e-6)
-        if len(ordered) == len(alive):
-            described.append(
-                f"{robot.n - rank}-dimensional near "
-                + ", ".join(f"{x:.2f}" for x in _degrees(q)) + " deg")
-        kinds = tuple(classify(robot, q, generic_pairs, sub_arm(min(holders[f])), rows).kind
-                      for f in ordered)
-        conditions.append(Condition(
-            factors=ordered, kinds=kinds, sigma_min=float(sigma_q[-1]),
-            rank_drop=int(np.sum(sigma_q < SIGMA_TOLERANCE)), configuration_deg=_degrees(q)))
-        from_search += 1
+        rank = np.linalg.matrix_rank(_gradients([solvers[f] for f in ordered], q),
+                                     tol=GRADIENT_RANK)
+        if len(ordered) == len(factored.alive):
+            described.append(f"{robot.n - rank}-dimensional near "
+                             + ", ".join(f"{x:.2f}" for x in degrees(q)) + " deg")
+        new.append(_condition(problem, factored, ordered, q, generic_pairs))
         explained += 1
-    if from_search:
-        notes.append(f"{from_search} of the conditions were read off singular configurations "
-                     "of the numeric search: the factors that vanish there (below "
-                     f"{VANISHING:g}); the condition itself is exact (each non-zero minor has "
-                     "one of its factors), the point is a numeric witness, refined onto the "
-                     "set by Gauss-Newton steps")
-    if described:
+    return SearchOutcome(tuple(new), len(found), singular, explained, tuple(described),
+                         tuple(unexplained))
+
+
+def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
+                  exact_found: bool) -> list[str]:
+    """The notes on the numeric search (and on a task that never loses rank)."""
+    notes = []
+    if outcome.conditions:
+        notes.append(f"{len(outcome.conditions)} of the conditions were read off singular "
+                     "configurations of the numeric search: the factors that vanish there "
+                     f"(below {FACTOR_VANISHING:g}); the condition itself is exact (each "
+                     "non-zero minor has one of its factors), the point is a numeric witness, "
+                     "refined onto the set by Gauss-Newton steps")
+    if outcome.described:
         notes.append("where such a condition needs a factor of every minor, it is the rank "
                      "drop itself and has no simpler exact form here; the set is described "
                      "numerically (dimension from the rank of the factors' gradients at the "
-                     "witness): " + "; ".join(described))
-    for q in unexplained:
+                     "witness): " + "; ".join(outcome.described))
+    for q in outcome.unexplained:
         notes.append("a singular configuration of the numeric search that no exact condition "
-                     "explains (numeric only): " + ", ".join(f"{x:.4f}" for x in _degrees(q))
+                     "explains (numeric only): " + ", ".join(f"{x:.4f}" for x in degrees(q))
                      + " deg")
-    if not factors and not conditions:
-        notes.append(f"the task rows {', '.join(task)} never lose rank: no factor divides "
-                     "every minor and no set of two or three factors covers them all"
-                     + ("" if wide else "; the position rows alone can lose rank (for a "
-                        "planar arm: --task position)"))
-    notes.append(f"numeric search: {len(found)} descents of the smallest singular value from "
-                 f"random starts reached {singular_found} singular configurations; "
-                 f"{explained} of them satisfy a condition found exactly")
+    if not exact_found and not outcome.conditions:
+        notes.append(f"the task rows {', '.join(problem.task)} never lose rank: no factor "
+                     "divides every minor and no set of two or three factors covers them all"
+                     + ("" if problem.wide else "; the position rows alone can lose rank (for "
+                        "a planar arm: --task position)"))
+    notes.append(f"numeric search: {outcome.descents} descents of the smallest singular value "
+                 f"from random starts reached {outcome.singular} singular configurations; "
+                 f"{outcome.explained} of them satisfy a condition found exactly")
+    return notes
+
+
+def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: int = 0,
+                      started: float | None = None,
+                      rows: tuple[int, ...] | None = None) -> SingularityAnalysis:
+    """The case of :func:`dhkin.singularities.analyse` where the task matrix (rows ``rows``
+    of J, 0..5, default all six) is not square (see the module docstring).
+
+    ``notes`` are the notes so far (a sequence of str; the result's notes follow them);
+    ``started`` the ``time.perf_counter()`` at which the analysis began (default: now).
+    The steps: :func:`factored_minors` (the exact part), :func:`common_factors`,
+    :func:`covering_conditions`, :func:`survival`, :func:`search_conditions`.
+    """
+    started = time.perf_counter() if started is None else started
+    problem = RedundantProblem.of(robot, tuple(range(6)) if rows is None else tuple(rows),
+                                  seed)
+    variables = TrigVariables.of(robot)
+    factored = factored_minors(problem, variables, ExactConstants(), progress)
+    exact_seconds = time.perf_counter() - started
+    generic_pairs = generic_wrist_pairs(robot, problem.sampler.random_configuration())
+    solvers = {form: FactorSolver(form, robot, variables, factored.polynomials[form])
+               for form in factored.holders}
+    factors = common_factors(problem, factored, solvers, variables, generic_pairs)
+    exact_conditions = covering_conditions(problem, factored, solvers, generic_pairs)
+    survived = survival(problem, factored, solvers, generic_pairs)
+    outcome = search_conditions(problem, factored, solvers, exact_conditions, generic_pairs)
+    notes = (list(notes) + _zero_minor_notes(problem, factored)
+             + _search_notes(problem, outcome, bool(factors or exact_conditions)))
     if progress:
         progress("redundant-arm conditions checked")
     return SingularityAnalysis(
         robot=robot, point=point, determinant=None, constant=sp.Integer(1), factors=factors,
         blocks=None, decoupled=False, notes=notes, seconds=time.perf_counter() - started,
         seconds_exact=exact_seconds,
-        minors=tuple(Minor(left_out(*index_sets[k]), c, tuple(forms))
-                     for k, c, forms in factored),
-        conditions=tuple(conditions), survival=tuple(survival),
-        search=SearchSummary(descents=len(found), singular=singular_found,
-                             explained=explained), task=task)
+        minors=tuple(Minor(problem.labels[k], c, forms)
+                     for k, (c, forms) in enumerate(factored.minors)),
+        conditions=tuple(exact_conditions) + outcome.conditions, survival=tuple(survived),
+        search=SearchSummary(descents=outcome.descents, singular=outcome.singular,
+                             explained=outcome.explained), task=problem.task)

@@ -1,6 +1,7 @@
 r"""The text report of a singularity analysis (``dhkin singularities ROBOT``).
 
 Angles are shown exactly and in degrees (two decimals), prismatic solutions in metres.
+:func:`symbolic_text` adds the lines of ``--symbolic-parameters`` (det J in DH symbols).
 """
 
 from __future__ import annotations
@@ -9,9 +10,10 @@ import math
 
 import sympy as sp
 
+from .notation import abbreviated
 from .result import SingularityAnalysis
 
-__all__ = ["report_text"]
+__all__ = ["report_text", "symbolic_text"]
 
 
 _WORDS = {2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
@@ -79,4 +81,26 @@ def report_text(result: SingularityAnalysis) -> str:
                          f"rank drop {v.rank_drop}")
     lines.append("")
     lines.append(f"({result.seconds:.2f} s)")
+    return "\n".join(lines)
+
+
+def symbolic_text(analysis: SingularityAnalysis) -> str:
+    """The lines ``dhkin singularities ROBOT --symbolic-parameters`` adds to the report:
+    the symbols and their values, the factored determinant with abbreviations (or, for a
+    redundant arm, each minor's factors), and the cancelled parameters."""
+    symbolic = analysis.symbolic
+    lines = ["", "in DH symbols (lengths in metres; c23 = cos(theta2 + theta3), "
+             "s234 = sin(theta2 + theta3 + theta4)):"]
+    lines.append("  " + ", ".join(f"{k} = {sp.sstr(v)}" for k, v in symbolic.values.items()))
+    if symbolic.determinant is not None:
+        lines.append(f"  det J = {symbolic.factored}")
+        for name, block in (symbolic.blocks or {}).items():
+            lines.append(f"  {name} = {abbreviated(block)}")
+    for name, forms in (symbolic.minors or {}).items():
+        lines.append(f"  minor without {name}: factors " +
+                     ", ".join(abbreviated(f) for f in forms))
+    for forms in symbolic.conditions:
+        lines.append("  condition: " + " and ".join(f"{abbreviated(f)} = 0" for f in forms))
+    cancelled = ", ".join(symbolic.cancelled) if symbolic.cancelled else "none"
+    lines.append(f"  cancelled (absent from the result): {cancelled}")
     return "\n".join(lines)

@@ -9,6 +9,8 @@ expressions (``sympy.sstr``) and plain numbers and lists otherwise.
   exact solutions or sampled zero set, and its :class:`Verification` by the SVD.
 * :class:`Minor`, :class:`Condition`, :class:`Survival`, :class:`SearchSummary`: the
   redundant (7-joint) case, see :mod:`dhkin.singularities.redundant`.
+* :class:`SymbolicParameters`: the determinant in DH symbols
+  (:mod:`dhkin.singularities.parameters`) and the JSON keys it adds.
 * :class:`SingularityAnalysis`: everything :func:`dhkin.singularities.analyse` finds.
 """
 
@@ -20,20 +22,19 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..robot import Robot
+from ..tolerances import SINGULAR_VALUE
+from .notation import abbreviated, symbol_name
 
 __all__ = [
-    "SIGMA_TOLERANCE",
     "Verification",
     "Factor",
     "Minor",
     "Condition",
     "Survival",
     "SearchSummary",
+    "SymbolicParameters",
     "SingularityAnalysis",
 ]
-
-#: A configuration counts as singular when the smallest singular value of J is below this.
-SIGMA_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -59,7 +60,7 @@ class Verification:
 
     @property
     def passed(self) -> bool:
-        return self.checked > 0 and self.max_sigma_min < SIGMA_TOLERANCE
+        return self.checked > 0 and self.max_sigma_min < SINGULAR_VALUE
 
     def to_json(self) -> dict:
         return {"checked": self.checked, "max_sigma_min": self.max_sigma_min,
@@ -219,7 +220,8 @@ class Survival:
 @dataclass(frozen=True)
 class SearchSummary:
     """The numeric search for rank-deficient configurations: ``descents`` local descents of
-    the smallest singular value, ``singular`` of them reached one (sigma_min < 1e-8), and
+    the smallest singular value, ``singular`` of them reached one (sigma_min below
+    :data:`~dhkin.tolerances.SEARCH_SINGULAR`), and
     ``explained`` of those satisfy a condition found exactly."""
 
     descents: int
@@ -229,6 +231,112 @@ class SearchSummary:
     def to_json(self) -> dict:
         return {"descents": self.descents, "singular": self.singular,
                 "explained": self.explained}
+
+
+# ----- the determinant in DH symbols ---------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SymbolicParameters:
+    """The determinant of an analysis in DH symbols (built by :func:`symbolic_parameters`).
+
+    ``values`` maps each symbol to its exact value (metres); ``determinant`` is det J in the
+    symbols (None for a redundant arm); ``constant`` its constant part (a product of
+    symbols); ``factors`` one expression for each entry of the analysis' ``factors`` (same
+    order: the constant first when the analysis lists one); ``blocks`` the block
+    determinants; ``minors`` (redundant arms) ``{left out joint: [forms]}`` and
+    ``minor_constants`` (each minor is its constant times the product of its forms; a
+    one-angle factor of degree 2 with symbolic coefficients is not split, so a minor may
+    have fewer symbolic forms than numeric factors);
+    ``cancelled`` the symbols of the table that do not appear; ``seconds`` the time taken.
+    """
+
+    values: dict[sp.Symbol, sp.Expr]
+    determinant: sp.Expr | None
+    constant: sp.Expr
+    factors: tuple[sp.Expr, ...]
+    blocks: dict[str, sp.Expr] | None
+    minors: dict[str, list[sp.Expr]] | None
+    cancelled: tuple[str, ...]
+    seconds: float
+    conditions: tuple[tuple[sp.Expr, ...], ...] = ()
+    minor_constants: dict[str, sp.Expr] | None = None
+    #: the symbols whose length is negative in the table (it enters as ``-aK`` / ``-dK``)
+    negated: tuple[str, ...] = ()
+
+    def substitute(self, expression: sp.Expr) -> sp.Expr:
+        """``expression`` with the symbols replaced by their values."""
+        return expression.subs(self.values)
+
+    @property
+    def factored(self) -> str:
+        """The factored determinant with abbreviations (``a2 a3 s3 s5 (...)``;
+        :func:`dhkin.singularities.notation.abbreviated`)."""
+        if self.determinant is None:
+            return ""
+        return abbreviated(self.determinant)
+
+    @property
+    def factored_latex(self) -> str:
+        """:attr:`factored` in LaTeX (``a_{2} a_{3} s_{3} ...``)."""
+        if self.determinant is None:
+            return ""
+        return abbreviated(self.determinant, latex=True)
+
+    def values_latex(self) -> str:
+        """``$a_{2} = 0.43$ m, ...`` (exact values shown as decimals) and the cancelled
+        symbols, as a Markdown sentence fragment."""
+        shown = ", ".join(f"${symbol_name(k, True)} = {float(v):.6g}$"
+                          for k, v in self.values.items())
+        cancelled = ", ".join(f"${symbol_name(sp.Symbol(c), True)}$" for c in self.cancelled)
+        text = f"{shown} (metres)" + (f"; {cancelled} cancel" if cancelled else "")
+        if self.negated:
+            names = [symbol_name(sp.Symbol(n), True) for n in self.negated]
+            text += ("; the symbols are the lengths' magnitudes: the table's "
+                     + ", ".join(f"${n} = -{float(self.values[sp.Symbol(m, positive=True)]):.6g}$"
+                                 for n, m in zip(names, self.negated, strict=True))
+                     + (" enters" if len(names) == 1 else " enter") + " the formula as "
+                     + ", ".join(f"$-{n}$" for n in names))
+        return text
+
+    def update_json(self, data: dict, analysis) -> dict:
+        """The JSON form of ``analysis`` (``data``) with the expressions in the symbols:
+        ``determinant``, ``blocks``, ``factors[].expression`` (the numeric one kept as
+        ``expression_numeric``) replaced; ``parameters``, ``cancelled``, ``factored`` and
+        ``factored_latex`` added."""
+        data = dict(data)
+        data["parameters"] = {str(k): sp.sstr(v) for k, v in self.values.items()}
+        data["cancelled"] = list(self.cancelled)
+        if self.determinant is not None:
+            data["determinant"] = sp.sstr(self.determinant)
+            data["constant"] = sp.sstr(self.constant)
+            data["factored"] = self.factored
+            data["factored_latex"] = self.factored_latex
+        if self.blocks is not None:
+            data["blocks"] = {k: sp.sstr(v) for k, v in self.blocks.items()}
+        if self.minors is not None:
+            names = {m["left_out"]: m for m in data.get("minors", [])}
+            data["minors"] = [dict(names[k], factors=[sp.sstr(f) for f in forms],
+                                   factors_numeric=names[k]["factors"],
+                                   constant=sp.sstr(self.minor_constants[k]),
+                                   constant_numeric=names[k]["constant"])
+                              for k, forms in self.minors.items() if k in names]
+        if self.conditions:
+            data["conditions"] = [dict(entry, factors=[sp.sstr(f) for f in forms],
+                                       factors_numeric=entry["factors"],
+                                       condition=" and ".join(f"{sp.sstr(f)} = 0"
+                                                              for f in forms))
+                                  for entry, forms in zip(data["conditions"], self.conditions,
+                                                          strict=True)]
+        entries = []
+        for factor, symbolic in zip(analysis.factors, self.factors, strict=True):
+            entries += [symbolic] * factor.multiplicity
+        data["factors"] = [dict(entry, expression=sp.sstr(symbolic),
+                                expression_numeric=entry["expression"],
+                                abbreviated=abbreviated(symbolic))
+                           for entry, symbolic in zip(data["factors"], entries, strict=True)]
+        data["seconds_symbolic"] = round(self.seconds, 3)
+        return data
 
 
 # ----- the whole analysis ---------------------------------------------------------------------
@@ -263,7 +371,7 @@ class SingularityAnalysis:
     survival: tuple[Survival, ...] | None = None
     search: SearchSummary | None = None
     task: tuple[str, ...] = ("vx", "vy", "vz", "wx", "wy", "wz")
-    symbolic: object | None = None      # SymbolicParameters (parameters="symbolic")
+    symbolic: SymbolicParameters | None = None   # parameters="symbolic"
 
     def to_json(self) -> dict:
         data = {
@@ -294,7 +402,7 @@ class SingularityAnalysis:
             data["search"] = self.search.to_json()
         data["seconds"] = round(self.seconds, 3)
         data["seconds_exact"] = round(self.seconds_exact, 3)
-        if self.symbolic is not None:  # the expressions in DH symbols (parameters.py)
+        if self.symbolic is not None:  # the expressions in DH symbols
             data = self.symbolic.update_json(data, self)
         return data
 

@@ -27,6 +27,15 @@ import sympy as sp
 from ..model.dh import Joint
 from ..robot import Robot
 from ..spatial import wrap_to_pi
+from ..tolerances import (
+    ANGLE,
+    FACTOR_ZERO,
+    HALF_ANGLE_ZERO,
+    NEWTON_STEP,
+    REAL_ROOT,
+    ZERO,
+    length_tolerance,
+)
 from .trigpoly import TrigVariables, half_angle_polynomial
 
 __all__ = ["Sampler", "exact_solutions", "FactorSolver", "common_zero"]
@@ -78,12 +87,14 @@ class Sampler:
 
 
 def exact_solutions(expression: sp.Expr, symbol: sp.Symbol, joint: Joint,
-                    variables: TrigVariables) -> list[sp.Expr]:
+                    variables: TrigVariables, scale: float = 1.0) -> list[sp.Expr]:
     """Exact solutions of a one-variable factor inside the joint limits (radians, or metres
     for a prismatic joint), sorted.
 
-    A range of exactly one turn has its two ends at one pose: a solution there is listed
-    once, at the lower end.
+    A solution counts as inside when it is within :data:`~dhkin.tolerances.ANGLE` (rad) of
+    a limit, or, for a prismatic joint, within ``length_tolerance(ZERO, scale)`` (m;
+    ``scale`` the arm's :attr:`~dhkin.model.DHTable.length_scale`). A range of exactly one
+    turn has its two ends at one pose: a solution there is listed once, at the lower end.
 
     >>> from dhkin import load_robot
     >>> our = load_robot("our")
@@ -94,7 +105,8 @@ def exact_solutions(expression: sp.Expr, symbol: sp.Symbol, joint: Joint,
     lower, upper = (float(x) for x in joint.limits)
     if not joint.revolute:
         roots = [r for r in sp.Poly(expression, symbol).real_roots()]
-        return sorted({r for r in roots if lower - 1e-12 <= float(r) <= upper + 1e-12},
+        slack = length_tolerance(ZERO, scale)
+        return sorted({r for r in roots if lower - slack <= float(r) <= upper + slack},
                       key=float)
     index = variables.angles.index(symbol)
     c, s = variables.cosines[index], variables.sines[index]
@@ -126,14 +138,14 @@ def exact_solutions(expression: sp.Expr, symbol: sp.Symbol, joint: Joint,
         # limits is listed from it
         value = float(wrap_to_pi(float(angle)))
         angle = sp.simplify(angle + 2 * sp.pi * round((value - float(angle)) / (2 * math.pi)))
-        turns_low = math.ceil((lower - value) / (2 * math.pi) - 1e-12)
-        turns_high = math.floor((upper - value) / (2 * math.pi) + 1e-12)
+        turns_low = math.ceil((lower - ANGLE - value) / (2 * math.pi))
+        turns_high = math.floor((upper + ANGLE - value) / (2 * math.pi))
         for turns in range(turns_low, turns_high + 1):
             solutions.append(sp.simplify(angle + 2 * sp.pi * turns))
     solutions = sorted(set(solutions), key=float)
     # a range of exactly one turn: its two ends are one and the same pose; report it once
-    if len(solutions) > 1 and abs((upper - lower) - 2 * math.pi) < 1e-12:
-        if abs(float(solutions[0]) - lower) < 1e-12 and abs(float(solutions[-1]) - upper) < 1e-12:
+    if len(solutions) > 1 and abs((upper - lower) - 2 * math.pi) < ANGLE:
+        if abs(float(solutions[0]) - lower) < ANGLE and abs(float(solutions[-1]) - upper) < ANGLE:
             solutions = solutions[1:]
     return solutions
 
@@ -282,7 +294,8 @@ class FactorSolver:
 
     def roots_for(self, symbol: sp.Symbol, q) -> list[float]:
         """All solutions for revolute ``symbol`` (radians, in [-pi, pi]) with the other joints
-        at ``q`` (n,); each refined by Newton steps until the factor is below 1e-10.
+        at ``q`` (n,); each refined by Newton steps until the factor is below
+        :data:`~dhkin.tolerances.FACTOR_ZERO`.
 
         The IEEE remainder (``math.remainder``) brings a root into [-pi, pi]: it keeps a root
         at pi at +pi, which joint limits ending at pi include.
@@ -292,14 +305,14 @@ class FactorSolver:
         scale = np.max(np.abs(coefficients)) if coefficients.size else 0.0
         if scale == 0:
             return []
-        trimmed = np.trim_zeros(np.where(np.abs(coefficients) < 1e-14 * scale, 0,
+        trimmed = np.trim_zeros(np.where(np.abs(coefficients) < HALF_ANGLE_ZERO * scale, 0,
                                          coefficients), "f")
         angles = []
         if trimmed.size < coefficients.size:
             angles.append(math.pi)
         if trimmed.size > 1:
             for root in np.roots(trimmed):
-                if abs(root.imag) < 1e-7 * max(1.0, abs(root)):
+                if abs(root.imag) < REAL_ROOT * max(1.0, abs(root)):
                     angles.append(2 * math.atan(root.real))
         refined = []
         for angle in angles:
@@ -311,9 +324,9 @@ class FactorSolver:
                     break
                 step = self.value(point) / slope
                 point[k] -= step
-                if abs(step) < 1e-16:
+                if abs(step) < NEWTON_STEP:
                     break
-            if abs(self.value(point)) < 1e-10:
+            if abs(self.value(point)) < FACTOR_ZERO:
                 refined.append(math.remainder(point[k], 2 * math.pi))
         return sorted(set(np.round(refined, 15)))
 
@@ -390,7 +403,7 @@ def common_zero(solvers: list[FactorSolver], sampler: Sampler,
         for solver in sorted(solvers, key=lambda f: len(f.half_angle)):
             free = [v for v in solver.half_angle if robot.symbols.index(v) not in used]
             if not free:
-                ok = abs(solver.value(q)) < 1e-10
+                ok = abs(solver.value(q)) < FACTOR_ZERO
                 if not ok:
                     break
                 continue
@@ -403,6 +416,6 @@ def common_zero(solvers: list[FactorSolver], sampler: Sampler,
                 break
             q[k] = roots[sampler.rng.integers(len(roots))]
             used.add(k)
-        if ok and all(abs(f.value(q)) < 1e-10 for f in solvers):
+        if ok and all(abs(f.value(q)) < FACTOR_ZERO for f in solvers):
             return q
     return None

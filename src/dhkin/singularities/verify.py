@@ -2,7 +2,7 @@ r"""The numeric check of a factor: the SVD of J where the factor vanishes.
 
 Conventions: configurations (n,) in radians; J is the base-frame flange Jacobian
 (:meth:`dhkin.robot.Robot.jacobian`), rows ``[v; omega]``. A factor passes when the
-smallest singular value is below :data:`~dhkin.singularities.result.SIGMA_TOLERANCE` at
+smallest singular value is below :data:`~dhkin.tolerances.SINGULAR_VALUE` at
 every checked configuration.
 """
 
@@ -13,7 +13,8 @@ import math
 import numpy as np
 
 from ..spatial import sign_normalised
-from .result import SIGMA_TOLERANCE, Verification
+from ..tolerances import SINGULAR_VALUE
+from .result import Verification
 from .solve import Sampler
 
 __all__ = ["verify"]
@@ -52,7 +53,7 @@ def verify(solutions: dict, sampler: Sampler, samples=None) -> Verification | No
         u, sigma, vt = sampler.singular_values(q)
         worst = max(worst, float(sigma[-1]))
         if best is None:
-            rank_drop = int(np.sum(sigma < SIGMA_TOLERANCE))
+            rank_drop = int(np.sum(sigma < SINGULAR_VALUE))
             best = (rank_drop, sign_normalised(u[:, len(sigma) - 1]), sign_normalised(vt[-1]), q)
     rank_drop, lost, null, q = best
     return Verification(checked=len(configurations), max_sigma_min=worst, rank_drop=rank_drop,
