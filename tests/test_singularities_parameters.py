@@ -108,3 +108,28 @@ def test_negative_lengths_are_said_to_enter_negated():
     assert "the table's $a_{2} = -0.425$, $a_{3} = -0.39225$ enter the formula as" in (
         symbolic.values_latex())
     assert symbolic_parameters(analyse(load_robot("puma560"))).negated == ()
+
+
+@pytest.mark.parametrize("name", ["planar3r", "planar2r"])
+def test_symbolic_parameters_of_the_task_rows(name):
+    """The symbolic repetition factors the same task rows as the numeric analysis (it used
+    to factor all six rows of J: a planar arm's analysis of vx, vy, wz then failed)."""
+    result = analyse(load_robot(name), parameters="symbolic")
+    symbolic = result.symbolic
+    if result.minors is None:
+        assert symbolic.factored == "a1 a2 s2" and symbolic.cancelled == ("a3",)
+        difference = symbolic.determinant.subs(symbolic.values) - result.determinant
+        assert sp.simplify(sp.expand_trig(difference)) == 0
+    else:
+        assert list(symbolic.minors) == [m.left_out for m in result.minors]
+        for minor in result.minors:
+            forms = [sp.expand_trig(f.subs(symbolic.values)) for f in symbolic.minors[
+                minor.left_out]]
+            assert len(forms) == len(minor.factors)
+    data = result.to_json()
+    assert data["task"] == list(result.task) and "seconds_symbolic" in data
+
+
+def test_unknown_parameters_fail_before_the_analysis():
+    with pytest.raises(ValueError, match="unknown parameters 'exact'"):
+        analyse(load_robot("our"), parameters="exact")

@@ -16,6 +16,7 @@ import dhkin
 from dhkin import measures, viz, zerosets
 from dhkin.book import paper
 from dhkin.singularities import analyse
+from dhkin.viz.scene import curve_label
 
 THETA = sp.symbols("theta1:7")
 
@@ -112,7 +113,7 @@ def test_zero_curves_lie_on_the_zero_set(wam):
             assert np.abs(f(*np.deg2rad(line).T)).max() < 1e-9
     elbow = curves[1]
     assert sorted(round(float(line[0, 1]), 2) for line in elbow["polylines"]) == [98.53, 278.53]
-    assert "98.53" in elbow["label"]
+    assert "98.53" in curve_label(elbow)
 
 
 def test_zero_curves_cover_the_curve_once(wam):

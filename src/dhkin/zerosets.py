@@ -15,19 +15,7 @@ from .singularities import FactorSolver, TrigVariables
 from .tolerances import ROOT_ANGLE, SWEEP_STEP_DEG, ZERO
 
 __all__ = ["expression_function", "determinant_grid", "wrap_polyline", "zero_curves",
-           "zeros_along", "kind_name", "angle_text"]
-
-
-def kind_name(kind: str) -> str:
-    """``"elbow"`` -> ``"elbow singularity"`` (the legend name of a class)."""
-    return {"elbow": "elbow singularity", "shoulder": "shoulder singularity",
-            "wrist": "wrist singularity"}.get(kind, kind)
-
-
-def angle_text(name: str) -> str:
-    """``"theta3"`` -> ``"θ3"`` for hover text."""
-    name = str(name)
-    return f"θ{name[5:]}" if name.startswith("theta") else name
+           "zeros_along"]
 
 
 def expression_function(expression, x, y, fixed_deg):
@@ -98,9 +86,12 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
     both ways round, keeping from each sweep only the part of the curve it samples well:
     slopes up to 1). Other variables of a factor take the values ``fixed_deg`` (degrees).
 
-    Returns one dict per factor: ``{"kind", "label", "polylines"}``, with ``polylines`` a list
-    of float arrays of shape (m, 2) (x, y in degrees), inside
-    ``[lower_deg, lower_deg + 360)`` (curves are cut where they wrap round).
+    Returns one dict per factor: ``{"kind", "polylines", "variable", "values_deg"}``, with
+    ``polylines`` a list of float arrays of shape (m, 2) (x, y in degrees), inside
+    ``[lower_deg, lower_deg + 360)`` (curves are cut where they wrap round); for a factor
+    in one of the two angles, ``variable`` names it and ``values_deg`` lists its lines
+    (degrees, sorted), else both are None. (The figures' legend text is
+    :func:`dhkin.viz.scene.curve_label`.)
 
     >>> from dhkin import load_robot
     >>> from dhkin.singularities import analyse
@@ -152,14 +143,12 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
                 constant = np.full(2, value)
                 polylines.append(np.column_stack([constant, line] if name == names[0]
                                                  else [line, constant]))
-            values = ", ".join(f"{v:.2f}" for v in sorted(shown))
-            result.append({"kind": factor.kind, "polylines": polylines,
-                           "label": f"{kind_name(factor.kind)}: {angle_text(name)} = "
-                                    f"{values} deg"})
+            result.append({"kind": factor.kind, "polylines": polylines, "variable": name,
+                           "values_deg": sorted(shown)})
             continue
         polylines = [w for piece in pieces for w in wrap_polyline(piece, lower_deg)]
-        result.append({"kind": factor.kind, "label": kind_name(factor.kind),
-                       "polylines": polylines})
+        result.append({"kind": factor.kind, "polylines": polylines, "variable": None,
+                       "values_deg": None})
     return result
 
 

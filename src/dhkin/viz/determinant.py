@@ -18,7 +18,7 @@ from IPython.display import display
 from ..kinematics import joint_axes, reach
 from ..measures import lost_motion
 from ..robot import Robot
-from ..zerosets import angle_text, determinant_grid, zeros_along
+from ..zerosets import determinant_grid, zeros_along
 from .arm import arm_traces
 from .scene import (
     DEFAULT_HEIGHT,
@@ -27,8 +27,10 @@ from .scene import (
     LOST_COLOURS,
     PALETTE,
     angle_label,
+    angle_text,
     arrow_traces,
     cube_ranges,
+    curve_label,
     frame_points,
     line_trace,
     plane_layout,
@@ -105,11 +107,11 @@ def determinant_surface_figure(
         points = joined_polylines(curve["polylines"], floor)
         traces.append(go.Scatter3d(
             x=points[:, 0], y=points[:, 1], z=points[:, 2], mode="lines",
-            name=f"{label} = 0 in the plane: {curve['label']}", legendgroup=curve["kind"],
+            name=f"{label} = 0 in the plane: {curve_label(curve)}", legendgroup=curve["kind"],
             line={"color": KIND_COLOURS.get(curve["kind"], KIND_COLOURS["other"]), "width": 6},
             connectgaps=False,
             hovertemplate=f"{angle_text(x)} = %{{x:.2f}} deg<br>{angle_text(y)} = "
-                          f"%{{y:.2f}} deg<br>{curve['label']}<extra></extra>",
+                          f"%{{y:.2f}} deg<br>{curve_label(curve)}<extra></extra>",
         ))
     axis = {"range": [lower_deg, lower_deg + 360.0], "dtick": 90, "showspikes": False}
     layout = {
@@ -178,7 +180,7 @@ def determinant_map_figure(
     for curve in curves:
         line = joined_polylines(curve["polylines"])
         traces.append(go.Scatter(
-            x=line[:, 0], y=line[:, 1], mode="lines", name=f"{label} = 0: {curve['label']}",
+            x=line[:, 0], y=line[:, 1], mode="lines", name=f"{label} = 0: {curve_label(curve)}",
             line={"color": KIND_COLOURS.get(curve["kind"], KIND_COLOURS["other"]), "width": 2.5},
             connectgaps=False, hoverinfo="skip",
         ))

@@ -19,13 +19,13 @@ from ..kinematics import reach
 from ..measures import velocity_ellipsoid
 from ..redundancy import DampingSweep, swivel_circle
 from ..robot import Robot
-from ..zerosets import angle_text
 from .arm import arm_traces
 from .scene import (
     DEFAULT_HEIGHT,
     JOINT_COLOURS,
     PALETTE,
     RUN_COLOURS,
+    angle_text,
     cube_ranges,
     line_trace,
     scene_layout,

@@ -25,6 +25,7 @@ __all__ = [
     "scene_layout", "plane_layout", "step_values", "slider_figure", "segment", "line_trace",
     "arc_points",
     "arrow_traces", "typed_array", "subplot_grid", "title_and_legend", "angle_label",
+    "angle_text", "kind_name", "curve_label",
 ]
 
 #: Okabe-Ito colours, by role.
@@ -264,6 +265,31 @@ def angle_label(name: str) -> str:
     if name.startswith("theta"):
         return f"θ<sub>{name[5:]}</sub> (deg)"
     return f"{name} (deg)"
+
+
+def angle_text(name: str) -> str:
+    """``"theta3"`` -> ``"θ3"`` for hover text."""
+    name = str(name)
+    return f"θ{name[5:]}" if name.startswith("theta") else name
+
+
+def kind_name(kind: str) -> str:
+    """``"elbow"`` -> ``"elbow singularity"`` (the legend name of a class)."""
+    return {"elbow": "elbow singularity", "shoulder": "shoulder singularity",
+            "wrist": "wrist singularity"}.get(kind, kind)
+
+
+def curve_label(curve: dict) -> str:
+    """The legend text of a zero curve of :func:`dhkin.zerosets.zero_curves`: its class,
+    and for lines of one angle their values (degrees).
+
+    >>> curve_label({"kind": "elbow", "variable": "theta3", "values_deg": [0.0, 180.0]})
+    'elbow singularity: θ3 = 0.00, 180.00 deg'
+    """
+    if curve.get("variable") is None:
+        return kind_name(curve["kind"])
+    values = ", ".join(f"{v:.2f}" for v in curve["values_deg"])
+    return f"{kind_name(curve['kind'])}: {angle_text(curve['variable'])} = {values} deg"
 
 
 def plane_layout(xaxis: dict, yaxis: dict, *, height: int, title: str | None,

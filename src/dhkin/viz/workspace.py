@@ -37,6 +37,7 @@ from .scene import (
     JOINT_COLOURS,
     PALETTE,
     cube_ranges,
+    curve_label,
     frame_points,
     scene_axes,
     scene_layout,
@@ -188,7 +189,7 @@ def section_figure(
             ys += list(image[:, 2]) + [np.nan]
         fig.add_trace(go.Scatter(
             x=np.float32(xs), y=np.float32(ys), mode="lines+markers",
-            name=f"image of {curve['label']}",
+            name=f"image of {curve_label(curve)}",
             line={"color": colours.get(curve["kind"], PALETTE["origin"]), "width": 3},
             marker={"size": 4},
             hovertemplate="r=%{x:.3f} m<br>z=%{y:.3f} m<extra>" + curve["kind"] + "</extra>"))
