@@ -102,11 +102,7 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
 
     names = (str(x), str(y))
     fixed = {str(k): float(v) for k, v in (fixed_deg or {}).items()}
-    symbols = {str(s): s for s in robot.symbols}
     variables = TrigVariables.of(robot)
-    lower = np.full(robot.n, -np.pi)
-    upper = np.full(robot.n, np.pi)
-    step = 360.0 / (count - 1)
     result = []
     for factor in factors:
         present = {str(s) for s in factor.expression.free_symbols}
@@ -116,40 +112,56 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
             missing = sorted(present - set(names) - set(fixed))
             if missing:
                 raise ValueError(f"give fixed_deg values (degrees) for {', '.join(missing)}")
-            solver = FactorSolver(factor.expression, robot, variables)
-            values = {symbols[k]: np.deg2rad(v) for k, v in fixed.items() if k in symbols}
-            raw = solver.curves(symbols[names[0]], symbols[names[1]], values, lower, upper,
-                                count=count)
-            pieces = []
-            for curve in raw:
-                curve = np.asarray(curve, dtype=float)
-                delta = np.abs(np.diff(curve, axis=0))
-                sweeps_x = np.allclose(delta[:, 0], step, atol=SWEEP_STEP_DEG)
-                keep = delta[:, 1] <= delta[:, 0] if sweeps_x else delta[:, 0] < delta[:, 1]
-                # runs of kept segments -> polylines
-                edges = np.flatnonzero(np.diff(np.concatenate([[0], keep.astype(int), [0]])))
-                for start, stop in zip(edges[::2], edges[1::2], strict=True):
-                    pieces.append(curve[start:stop + 1])
-        else:
-            (name,) = present & set(names)
-            if present - {name}:
-                continue  # depends on another variable too: not a fixed line in this plane
-            roots = next(iter(factor.solutions.values()), [])
-            polylines, shown = [], []
-            line = np.array([lower_deg, lower_deg + 360.0])
-            for root in roots:
-                value = float(np.mod(np.degrees(float(root)) - lower_deg, 360.0) + lower_deg)
-                shown.append(value)
-                constant = np.full(2, value)
-                polylines.append(np.column_stack([constant, line] if name == names[0]
-                                                 else [line, constant]))
-            result.append({"kind": factor.kind, "polylines": polylines, "variable": name,
-                           "values_deg": sorted(shown)})
+            pieces = _traced(robot, factor, variables, names, fixed, count)
+            polylines = [w for piece in pieces for w in wrap_polyline(piece, lower_deg)]
+            result.append({"kind": factor.kind, "polylines": polylines, "variable": None,
+                           "values_deg": None})
             continue
-        polylines = [w for piece in pieces for w in wrap_polyline(piece, lower_deg)]
-        result.append({"kind": factor.kind, "polylines": polylines, "variable": None,
-                       "values_deg": None})
+        (name,) = present & set(names)
+        if present - {name}:
+            continue  # depends on another variable too: not a fixed line in this plane
+        polylines, shown = _fixed_lines(factor, name, names, lower_deg)
+        result.append({"kind": factor.kind, "polylines": polylines, "variable": name,
+                       "values_deg": sorted(shown)})
     return result
+
+
+def _traced(robot: Robot, factor, variables, names, fixed: dict, count: int) -> list:
+    """The zero set of a factor in both angles ``names``: polylines (m, 2) in degrees over
+    one turn, each part from the sweep that samples it well (slopes up to 1)."""
+    symbols = {str(s): s for s in robot.symbols}
+    lower, upper = np.full(robot.n, -np.pi), np.full(robot.n, np.pi)
+    step = 360.0 / (count - 1)
+    solver = FactorSolver(factor.expression, robot, variables)
+    values = {symbols[k]: np.deg2rad(v) for k, v in fixed.items() if k in symbols}
+    raw = solver.curves(symbols[names[0]], symbols[names[1]], values, lower, upper,
+                        count=count)
+    pieces = []
+    for curve in raw:
+        curve = np.asarray(curve, dtype=float)
+        delta = np.abs(np.diff(curve, axis=0))
+        sweeps_x = np.allclose(delta[:, 0], step, atol=SWEEP_STEP_DEG)
+        keep = delta[:, 1] <= delta[:, 0] if sweeps_x else delta[:, 0] < delta[:, 1]
+        # runs of kept segments -> polylines
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], keep.astype(int), [0]])))
+        for start, stop in zip(edges[::2], edges[1::2], strict=True):
+            pieces.append(curve[start:stop + 1])
+    return pieces
+
+
+def _fixed_lines(factor, name: str, names, lower_deg: float) -> tuple[list, list[float]]:
+    """The lines of a factor in the one angle ``name`` at its exact solutions, across the
+    plane of ``names``; and their values (degrees, inside ``[lower_deg, lower_deg + 360)``)."""
+    roots = next(iter(factor.solutions.values()), [])
+    polylines, shown = [], []
+    line = np.array([lower_deg, lower_deg + 360.0])
+    for root in roots:
+        value = float(np.mod(np.degrees(float(root)) - lower_deg, 360.0) + lower_deg)
+        shown.append(value)
+        constant = np.full(2, value)
+        polylines.append(np.column_stack([constant, line] if name == names[0]
+                                         else [line, constant]))
+    return polylines, shown
 
 
 def zeros_along(robot: Robot, factors, variable, q) -> list[tuple[float, object]]:

@@ -188,31 +188,46 @@ def symbolic_parameters(analysis) -> SymbolicParameters:
     ('d2', 'd3', 'd4', 'd6')
     """
     started = time.perf_counter()
-    robot = analysis.robot
-    table, values = symbolic_table(robot)
-    variables = TrigVariables.of(robot)
+    table, values = symbolic_table(analysis.robot)
     rows = tuple(TASK_ROWS.index(name) for name in analysis.task)
     if analysis.minors is not None:
-        minors, minor_constants, seen = {}, {}, set()
-        index_sets = minor_index_sets(len(rows), robot.n)
-        for entry, kept in zip(analysis.minors, index_sets, strict=True):
-            c, listed, _ = symbolic_factorization(table, values, rows, kept)
-            minors[entry.left_out] = [f for f, _, _ in listed]
-            minor_constants[entry.left_out] = c
-            seen |= {str(s) for f in minors[entry.left_out] for s in f.free_symbols}
-            seen |= {str(s) for s in c.free_symbols}
-        pool = [f for forms in minors.values() for f in forms]
-        factors = []
-        for factor in analysis.factors:
-            i, sign = _match(factor.expression, pool, values)
-            factors.append(sign * pool[i])
-        conditions = tuple(tuple(sign * pool[i] for i, sign in
-                                 (_match(f, pool, values) for f in condition.factors))
-                           for condition in analysis.conditions or ())
-        cancelled = tuple(str(s) for s in values if str(s) not in seen)
-        return SymbolicParameters(values, None, sp.Integer(1), tuple(factors), None, minors,
-                                  cancelled, time.perf_counter() - started, conditions,
-                                  minor_constants, _negated(robot, values))
+        return _symbolic_minors(analysis, table, values, rows, started)
+    return _symbolic_determinant(analysis, table, values, rows, started)
+
+
+def _symbolic_minors(analysis, table: Robot, values: dict, rows: tuple[int, ...],
+                     started: float) -> SymbolicParameters:
+    """:func:`symbolic_parameters` of a task matrix that is not square: each maximal minor
+    factored in the symbols, the common factors and conditions matched to them."""
+    robot = analysis.robot
+    minors, minor_constants, seen = {}, {}, set()
+    index_sets = minor_index_sets(len(rows), robot.n)
+    for entry, kept in zip(analysis.minors, index_sets, strict=True):
+        c, listed, _ = symbolic_factorization(table, values, rows, kept)
+        minors[entry.left_out] = [f for f, _, _ in listed]
+        minor_constants[entry.left_out] = c
+        seen |= {str(s) for f in minors[entry.left_out] for s in f.free_symbols}
+        seen |= {str(s) for s in c.free_symbols}
+    pool = [f for forms in minors.values() for f in forms]
+    factors = []
+    for factor in analysis.factors:
+        i, sign = _match(factor.expression, pool, values)
+        factors.append(sign * pool[i])
+    conditions = tuple(tuple(sign * pool[i] for i, sign in
+                             (_match(f, pool, values) for f in condition.factors))
+                       for condition in analysis.conditions or ())
+    cancelled = tuple(str(s) for s in values if str(s) not in seen)
+    return SymbolicParameters(values, None, sp.Integer(1), tuple(factors), None, minors,
+                              cancelled, time.perf_counter() - started, conditions,
+                              minor_constants, _negated(robot, values))
+
+
+def _symbolic_determinant(analysis, table: Robot, values: dict, rows: tuple[int, ...],
+                          started: float) -> SymbolicParameters:
+    """:func:`symbolic_parameters` of a square task matrix: det J (or its wrist blocks) in
+    the symbols, each factor signed like its numeric match, checked against the numeric
+    determinant."""
+    variables = TrigVariables.of(analysis.robot)
     constant, listed, blocks = symbolic_factorization(table, values, rows,
                                                       decouple=analysis.decoupled)
     forms = [f for f, _, _ in listed]
@@ -237,7 +252,7 @@ def symbolic_parameters(analysis) -> SymbolicParameters:
     cancelled = tuple(str(s) for s in values if str(s) not in free)
     return SymbolicParameters(values, determinant, constant, tuple(factors), blocks, None,
                               cancelled, time.perf_counter() - started,
-                              negated=_negated(robot, values))
+                              negated=_negated(analysis.robot, values))
 
 
 def _negated(robot: Robot, values: dict) -> tuple[str, ...]:
