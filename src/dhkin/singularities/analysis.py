@@ -13,6 +13,13 @@ For a 6-joint arm, in order:
 4. Each factor named from the geometry at a zero (:mod:`dhkin.singularities.classify`) and
    checked by the SVD there (:mod:`dhkin.singularities.verify`).
 
+The steps are named functions: :func:`analysis_setup` (point, snapped constants, task
+rows), then det J factored (:mod:`dhkin.singularities.factored`, the home of the
+wrist-block factorisation shared with the symbolic repetition), then each factor solved,
+named (:func:`dhkin.singularities.naming.name_factor`) and verified. ``parameters="symbolic"``
+adds det J in DH symbols after the numeric analysis
+(:func:`dhkin.singularities.parameters.with_symbolic_parameters`).
+
 A 7-joint arm goes to :func:`dhkin.singularities.redundant.analyse_redundant`. Steps 1-2
 and the exact solutions are the exact part, timed apart (``seconds_exact``); the numeric
 steps use random joint values from one generator seeded with ``seed``, so results are
@@ -43,7 +50,7 @@ from .solve import FactorSolver, Sampler
 from .trigpoly import TrigVariables
 from .verify import verify
 
-__all__ = ["analyse", "default_task", "AnalysisSetup", "ANALYSED_POINTS"]
+__all__ = ["analyse", "default_task", "analysis_setup", "AnalysisSetup", "ANALYSED_POINTS"]
 
 #: The reference points :func:`analyse` names in its result.
 ANALYSED_POINTS = ("flange", "wrist-center")
@@ -107,8 +114,9 @@ def _check_task(robot: Robot, rows: tuple[int, ...], seed: int) -> None:
             f"({robot.n} joint{'s' if robot.n != 1 else ''}; rows that can move: {reach})")
 
 
-def setup(robot: Robot, point: str = "flange", seed: int = 0,
-          task: str | list | tuple | None = None, exact_floats: bool = False) -> AnalysisSetup:
+def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
+                   task: str | list | tuple | None = None,
+                   exact_floats: bool = False) -> AnalysisSetup:
     """Check the arguments of :func:`analyse` and prepare the arm: the reference point (the
     flange, with a note, when a wrist centre is asked of an arm without one), the constants
     snapped to simple exact values (with a note each) unless ``exact_floats``, and the task
@@ -274,7 +282,7 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
     if parameters not in PARAMETER_MODES:
         raise ValueError(f"unknown parameters {parameters!r}: use 'numeric' or 'symbolic'")
     started = time.perf_counter()
-    start = setup(robot, point, seed, task, exact_floats)
+    start = analysis_setup(robot, point, seed, task, exact_floats)
     if len(start.rows) != start.robot.n:
         analysis = analyse_redundant(start.robot, start.point, start.notes, progress, seed,
                                      started, start.rows)

@@ -60,9 +60,12 @@ class Verification:
 
     @property
     def passed(self) -> bool:
+        """Some configuration was checked and every one had its smallest singular value
+        below :data:`~dhkin.tolerances.SINGULAR_VALUE`."""
         return self.checked > 0 and self.max_sigma_min < SINGULAR_VALUE
 
     def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"checked": self.checked, "max_sigma_min": self.max_sigma_min,
                 "passed": self.passed, "rank_drop": self.rank_drop,
                 "lost_motion": list(self.lost_motion), "null_motion": list(self.null_motion),
@@ -111,9 +114,11 @@ class Factor:
 
     @property
     def equation(self) -> str:
+        """``"expression = 0"``."""
         return f"{sp.sstr(self.expression)} = 0"
 
     def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         data = {
             "expression": sp.sstr(self.expression),
             "kind": self.kind,
@@ -155,9 +160,11 @@ class Minor:
 
     @property
     def zero(self) -> bool:
+        """The minor vanishes identically."""
         return self.constant == 0
 
     def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"left_out": self.left_out, "constant": sp.sstr(self.constant),
                 "factors": [sp.sstr(f) for f in self.factors]}
 
@@ -185,10 +192,12 @@ class Condition:
 
     @property
     def description(self) -> str:
+        """The sentence the report prints for the condition."""
         return (f"{len(self.factors)} factors vanish together, each from a different set of "
                 "minors, so every 6x6 minor vanishes")
 
     def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"factors": [sp.sstr(f) for f in self.factors], "condition": self.condition,
                 "kinds": list(self.kinds), "description": self.description,
                 "sigma_min": self.sigma_min, "rank_drop": self.rank_drop,
@@ -211,6 +220,7 @@ class Survival:
     configuration_deg: tuple[float, ...]
 
     def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"locked": self.locked, "factor": sp.sstr(self.factor), "kind": self.kind,
                 "survives": self.survives, "sigma_min_locked": self.sigma_min_locked,
                 "sigma_min_redundant": self.sigma_min_redundant,
@@ -229,6 +239,7 @@ class SearchSummary:
     explained: int
 
     def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"descents": self.descents, "singular": self.singular,
                 "explained": self.explained}
 
@@ -374,6 +385,8 @@ class SingularityAnalysis:
     symbolic: SymbolicParameters | None = None   # parameters="symbolic"
 
     def to_json(self) -> dict:
+        """The JSON form (``dhkin singularities ROBOT --json``): expressions as strings, a
+        factor of multiplicity m listed m times."""
         data = {
             "robot": self.robot.name,
             "joints": self.robot.joint_names,

@@ -48,6 +48,8 @@ class TrigVariables:
 
     @classmethod
     def of(cls, robot) -> TrigVariables:
+        """The variables of ``robot``'s joints: ``c_k, s_k`` for a revolute joint, None for
+        a prismatic one (its variable ``d_k`` enters plainly)."""
         cosines, sines = [], []
         for k, joint in enumerate(robot.joints, start=1):
             if joint.revolute:
@@ -71,10 +73,14 @@ class TrigVariables:
         return gens
 
     def circle_relations(self, gens) -> list[sp.Expr]:
+        """``c_k**2 + s_k**2 - 1`` for each revolute joint with ``c_k`` or ``s_k`` in
+        ``gens``."""
         return [c ** 2 + s ** 2 - 1 for c, s in zip(self.cosines, self.sines, strict=True)
                 if c is not None and (c in gens or s in gens)]
 
     def angle_of(self, symbol: sp.Symbol) -> sp.Symbol:
+        """The joint symbol (``theta_k`` or ``d_k``) that ``symbol`` (itself, ``c_k`` or
+        ``s_k``) belongs to."""
         for angle, c, s in zip(self.angles, self.cosines, self.sines, strict=True):
             if symbol in (angle, c, s):
                 return angle
