@@ -42,7 +42,7 @@ from ..tolerances import SINGULAR_VALUE, TASK_ROW_ZERO
 from .classify import generic_wrist_pairs
 from .exact import TASK_ROWS, ExactConstants, canonical_form, exact_determinant, task_rows
 from .factored import NormalisedFactor, determinant_pieces, factored_determinant
-from .naming import name_factor, one_variable_solutions
+from .naming import factor_symbols, name_factor, one_variable_solutions
 from .parameters import PARAMETER_MODES, with_symbolic_parameters
 from .redundant import analyse_redundant
 from .result import Factor, SingularityAnalysis
@@ -169,7 +169,7 @@ def _named_factor(robot: Robot, factor: NormalisedFactor, variables: TrigVariabl
     seconds of numeric work (all but the exact solving)."""
     clock = time.perf_counter()
     expression = factor.form
-    symbols = tuple(s for s in robot.symbols if s in expression.free_symbols)
+    symbols = factor_symbols(robot, expression)
     solver = FactorSolver(expression, robot, variables, polynomial=factor.polynomial)
     exact_clock = time.perf_counter()
     solutions = one_variable_solutions(robot, expression, variables)

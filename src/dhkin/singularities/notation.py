@@ -26,7 +26,20 @@ from collections.abc import Sequence
 
 import sympy as sp
 
-__all__ = ["abbreviation", "abbreviate", "abbreviated", "symbol_name", "is_length"]
+__all__ = ["abbreviation", "abbreviate", "abbreviated", "symbol_name", "is_length",
+           "number_word"]
+
+_NUMBER_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
+
+
+def number_word(n: int) -> str:
+    """``3`` -> ``"three"`` (one to seven; larger numbers as digits), for the sentences of
+    the notes and the report.
+
+    >>> number_word(6), number_word(12)
+    ('six', '12')
+    """
+    return _NUMBER_WORDS.get(n, str(n))
 
 
 def _joint_number(term: sp.Expr, index: dict | None) -> int | None:

@@ -132,7 +132,10 @@ def symbolic_factorization(table: Robot, values: dict, rows: tuple[int, ...] = A
     "det_J22": ...}`` when a spherical wrist decouples J (``decouple`` and all six rows;
     else None). Forms are Fourier sums in the joint symbols with symbolic coefficients (see
     :func:`_fourier_form`). The matrices are those the numeric analysis factors
-    (:func:`~dhkin.singularities.factored.determinant_pieces`), for the same rows.
+    (:func:`~dhkin.singularities.factored.determinant_pieces`), for the same rows: this
+    copy used to factor all six rows of J whatever the analysed task, so that the symbolic
+    repetition of a planar arm's ``vx, vy, wz`` analysis failed (no symbolic form of its
+    factors); the task rows are the right matrix, the one whose factors it must match.
     """
     variables = TrigVariables.of(table)
     constants = SymbolicConstants()

@@ -58,6 +58,7 @@ from .exact import (
 )
 from .factored import minor_index_sets
 from .naming import degrees, factor_symbols, name_factor, one_variable_solutions
+from .notation import number_word
 from .result import Condition, Factor, Minor, SearchSummary, SingularityAnalysis, Survival
 from .solve import FactorSolver, Sampler, common_zero
 from .trigpoly import TrigVariables, maximal_minors
@@ -75,8 +76,6 @@ DESCENT_MIN_RATE = 1e-6
 SEARCH_STARTS = 12
 #: Not a tolerance: the floor of the squared gradient's norm a descent step divides by.
 _NO_DIVISION_BY_ZERO = 1e-30
-
-_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six"}
 
 
 @dataclass(frozen=True)
@@ -261,7 +260,7 @@ def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> li
     zero = [problem.labels[k] for k, (c, _) in enumerate(factored.minors) if c == 0]
     rows = len(problem.rows)
     if problem.wide:
-        count = _WORDS.get(rows, str(rows))
+        count = number_word(rows)
         return [f"the minor without {out} is identically zero: the other {count} joints "
                 f"can never move the tool in all {count} "
                 f"{'' if rows == 6 else 'task '}directions" for out in zero]

@@ -10,13 +10,10 @@ import math
 
 import sympy as sp
 
-from .notation import abbreviated
+from .notation import abbreviated, number_word
 from .result import SingularityAnalysis
 
 __all__ = ["report_text", "symbolic_text"]
-
-
-_WORDS = {2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
 
 
 def report_text(result: SingularityAnalysis) -> str:
@@ -36,7 +33,7 @@ def report_text(result: SingularityAnalysis) -> str:
         lines.append(f"note: {note}")
     if result.minors is not None:
         size = min(rows, n)
-        count = _WORDS.get(len(result.minors), str(len(result.minors)))
+        count = number_word(len(result.minors))
         name = "J" if rows == 6 else "J (task rows)"
         gram = "J J^T" if n > rows else "J^T J"
         lines.append("")
