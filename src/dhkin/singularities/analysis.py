@@ -138,11 +138,11 @@ def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
     return AnalysisSetup(robot, point, rows, tuple(notes))
 
 
-def _zeros_of(robot: Robot, factor: NormalisedFactor, solver: FactorSolver, solutions: dict,
+def _zeros_of(robot: Robot, solver: FactorSolver, solutions: dict,
               sampler: Sampler) -> list[np.ndarray]:
-    """Configurations inside the limits where ``factor`` vanishes: one at its first exact
-    solution (a factor in one variable), or up to :data:`ZERO_SET_SAMPLES` sampled points
-    of its zero set."""
+    """Configurations inside the limits where the factor of ``solver`` vanishes: one at its
+    first exact solution (a factor in one variable), or up to :data:`ZERO_SET_SAMPLES`
+    sampled points of its zero set."""
     if solutions:
         (symbol, values), = solutions.items()
         if not values:
@@ -174,7 +174,7 @@ def _named_factor(robot: Robot, factor: NormalisedFactor, variables: TrigVariabl
     exact_clock = time.perf_counter()
     solutions = one_variable_solutions(robot, expression, variables)
     clock += time.perf_counter() - exact_clock  # solving exactly is exact work
-    samples = _zeros_of(robot, factor, solver, solutions, sampler)
+    samples = _zeros_of(robot, solver, solutions, sampler)
     zero_set = None if len(symbols) == 1 else _zero_set(solver, symbols, sampler)
     kind, description = name_factor(
         robot, samples, lambda: solver.sample_zero(sampler.full_turns()), generic_pairs,
