@@ -12,21 +12,10 @@ import sympy as sp
 
 from .robot import Robot
 from .singularities import FactorSolver, TrigVariables
+from .tolerances import ROOT_ANGLE, SWEEP_STEP_DEG, ZERO
 
 __all__ = ["expression_function", "determinant_grid", "wrap_polyline", "zero_curves",
-           "zeros_along", "kind_name", "angle_text"]
-
-
-def kind_name(kind: str) -> str:
-    """``"elbow"`` -> ``"elbow singularity"`` (the legend name of a class)."""
-    return {"elbow": "elbow singularity", "shoulder": "shoulder singularity",
-            "wrist": "wrist singularity"}.get(kind, kind)
-
-
-def angle_text(name: str) -> str:
-    """``"theta3"`` -> ``"θ3"`` for hover text."""
-    name = str(name)
-    return f"θ{name[5:]}" if name.startswith("theta") else name
+           "zeros_along"]
 
 
 def expression_function(expression, x, y, fixed_deg):
@@ -97,9 +86,12 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
     both ways round, keeping from each sweep only the part of the curve it samples well:
     slopes up to 1). Other variables of a factor take the values ``fixed_deg`` (degrees).
 
-    Returns one dict per factor: ``{"kind", "label", "polylines"}``, with ``polylines`` a list
-    of float arrays of shape (m, 2) (x, y in degrees), inside
-    ``[lower_deg, lower_deg + 360)`` (curves are cut where they wrap round).
+    Returns one dict per factor: ``{"kind", "polylines", "variable", "values_deg"}``, with
+    ``polylines`` a list of float arrays of shape (m, 2) (x, y in degrees), inside
+    ``[lower_deg, lower_deg + 360)`` (curves are cut where they wrap round); for a factor
+    in one of the two angles, ``variable`` names it and ``values_deg`` lists its lines
+    (degrees, sorted), else both are None. (The figures' legend text is
+    :func:`dhkin.viz.scene.curve_label`.)
 
     >>> from dhkin import load_robot
     >>> from dhkin.singularities import analyse
@@ -110,11 +102,7 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
 
     names = (str(x), str(y))
     fixed = {str(k): float(v) for k, v in (fixed_deg or {}).items()}
-    symbols = {str(s): s for s in robot.symbols}
     variables = TrigVariables.of(robot)
-    lower = np.full(robot.n, -np.pi)
-    upper = np.full(robot.n, np.pi)
-    step = 360.0 / (count - 1)
     result = []
     for factor in factors:
         present = {str(s) for s in factor.expression.free_symbols}
@@ -124,42 +112,56 @@ def zero_curves(robot: Robot, factors, x="theta2", y="theta3", *, fixed_deg=None
             missing = sorted(present - set(names) - set(fixed))
             if missing:
                 raise ValueError(f"give fixed_deg values (degrees) for {', '.join(missing)}")
-            solver = FactorSolver(factor.expression, robot, variables)
-            values = {symbols[k]: np.deg2rad(v) for k, v in fixed.items() if k in symbols}
-            raw = solver.curves(symbols[names[0]], symbols[names[1]], values, lower, upper,
-                                count=count)
-            pieces = []
-            for curve in raw:
-                curve = np.asarray(curve, dtype=float)
-                delta = np.abs(np.diff(curve, axis=0))
-                sweeps_x = np.allclose(delta[:, 0], step, atol=1e-5)
-                keep = delta[:, 1] <= delta[:, 0] if sweeps_x else delta[:, 0] < delta[:, 1]
-                # runs of kept segments -> polylines
-                edges = np.flatnonzero(np.diff(np.concatenate([[0], keep.astype(int), [0]])))
-                for start, stop in zip(edges[::2], edges[1::2], strict=True):
-                    pieces.append(curve[start:stop + 1])
-        else:
-            (name,) = present & set(names)
-            if present - {name}:
-                continue  # depends on another variable too: not a fixed line in this plane
-            roots = next(iter(factor.solutions.values()), [])
-            polylines, shown = [], []
-            line = np.array([lower_deg, lower_deg + 360.0])
-            for root in roots:
-                value = float(np.mod(np.degrees(float(root)) - lower_deg, 360.0) + lower_deg)
-                shown.append(value)
-                constant = np.full(2, value)
-                polylines.append(np.column_stack([constant, line] if name == names[0]
-                                                 else [line, constant]))
-            values = ", ".join(f"{v:.2f}" for v in sorted(shown))
-            result.append({"kind": factor.kind, "polylines": polylines,
-                           "label": f"{kind_name(factor.kind)}: {angle_text(name)} = "
-                                    f"{values} deg"})
+            pieces = _traced(robot, factor, variables, names, fixed, count)
+            polylines = [w for piece in pieces for w in wrap_polyline(piece, lower_deg)]
+            result.append({"kind": factor.kind, "polylines": polylines, "variable": None,
+                           "values_deg": None})
             continue
-        polylines = [w for piece in pieces for w in wrap_polyline(piece, lower_deg)]
-        result.append({"kind": factor.kind, "label": kind_name(factor.kind),
-                       "polylines": polylines})
+        (name,) = present & set(names)
+        if present - {name}:
+            continue  # depends on another variable too: not a fixed line in this plane
+        polylines, shown = _fixed_lines(factor, name, names, lower_deg)
+        result.append({"kind": factor.kind, "polylines": polylines, "variable": name,
+                       "values_deg": sorted(shown)})
     return result
+
+
+def _traced(robot: Robot, factor, variables, names, fixed: dict, count: int) -> list:
+    """The zero set of a factor in both angles ``names``: polylines (m, 2) in degrees over
+    one turn, each part from the sweep that samples it well (slopes up to 1)."""
+    symbols = {str(s): s for s in robot.symbols}
+    lower, upper = np.full(robot.n, -np.pi), np.full(robot.n, np.pi)
+    step = 360.0 / (count - 1)
+    solver = FactorSolver(factor.expression, robot, variables)
+    values = {symbols[k]: np.deg2rad(v) for k, v in fixed.items() if k in symbols}
+    raw = solver.curves(symbols[names[0]], symbols[names[1]], values, lower, upper,
+                        count=count)
+    pieces = []
+    for curve in raw:
+        curve = np.asarray(curve, dtype=float)
+        delta = np.abs(np.diff(curve, axis=0))
+        sweeps_x = np.allclose(delta[:, 0], step, atol=SWEEP_STEP_DEG)
+        keep = delta[:, 1] <= delta[:, 0] if sweeps_x else delta[:, 0] < delta[:, 1]
+        # runs of kept segments -> polylines
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], keep.astype(int), [0]])))
+        for start, stop in zip(edges[::2], edges[1::2], strict=True):
+            pieces.append(curve[start:stop + 1])
+    return pieces
+
+
+def _fixed_lines(factor, name: str, names, lower_deg: float) -> tuple[list, list[float]]:
+    """The lines of a factor in the one angle ``name`` at its exact solutions, across the
+    plane of ``names``; and their values (degrees, inside ``[lower_deg, lower_deg + 360)``)."""
+    roots = next(iter(factor.solutions.values()), [])
+    polylines, shown = [], []
+    line = np.array([lower_deg, lower_deg + 360.0])
+    for root in roots:
+        value = float(np.mod(np.degrees(float(root)) - lower_deg, 360.0) + lower_deg)
+        shown.append(value)
+        constant = np.full(2, value)
+        polylines.append(np.column_stack([constant, line] if name == names[0]
+                                         else [line, constant]))
+    return polylines, shown
 
 
 def zeros_along(robot: Robot, factors, variable, q) -> list[tuple[float, object]]:
@@ -190,8 +192,8 @@ def zeros_along(robot: Robot, factors, variable, q) -> list[tuple[float, object]
         # the half-angle substitution loses a root at pi when the degree drops; check it
         at_pi = q.copy()
         at_pi[robot.joint_index(variable)] = np.pi
-        if abs(solver.value(at_pi)) < 1e-12 and not any(abs(abs(a) - np.pi) < 1e-9
-                                                        for a in roots):
+        near_pi = any(abs(abs(a) - np.pi) < ROOT_ANGLE for a in roots)
+        if abs(solver.value(at_pi)) < ZERO and not near_pi:
             roots.append(float(np.pi))
         found += [(a, factor) for a in roots]
     return sorted(found, key=lambda pair: pair[0])
