@@ -11,8 +11,8 @@ import dhkin.singularities
 PACKAGE = Path(dhkin.singularities.__file__).parent
 MODULES = sorted(PACKAGE.glob("*.py"))
 #: the layers of dhkin below the package that it may import
-BELOW = {"model", "model.dh", "model.snap", "spatial", "kinematics", "jacobian", "measures",
-         "robot"}
+BELOW = {"model", "model.dh", "model.snap", "model.cache", "spatial", "tolerances",
+         "kinematics", "jacobian", "measures", "robot"}
 
 
 def imports(path):

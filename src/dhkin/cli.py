@@ -169,51 +169,35 @@ def _singularities(robot: Robot, args) -> int:
     return 0
 
 
-def _plain(value):
-    """numpy arrays and scalars of a distance result as JSON values (inf as null)."""
-    if isinstance(value, dict):
-        return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_plain(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _plain(value.tolist())
-    if isinstance(value, (float, np.floating)):
-        return float(value) if np.isfinite(value) else None
-    if isinstance(value, np.bool_):
-        return bool(value)
-    return value
-
-
 def _distance(robot: Robot, args) -> int:
     if args.path is not None:
         path = np.radians(read_path(args.path, robot.n))
         result = path_distances(robot, path)
         if args.json:
-            print(json.dumps({"robot": robot.name, "rows": len(path), **_plain(result)}))
+            print(json.dumps(result.to_json()))
             return 0
         print(f"Distance of {robot.name}'s path {args.path} ({len(path)} rows) to each "
               "singularity, joint degrees (every joint weighted equally, limits ignored):")
-        for entry in result["factors"]:
-            closest = entry["closest"]
-            print(f"  {entry['kind']:<9} {entry['expression']} = 0: closest at row "
-                  f"{closest['row']}, {closest['joint_distance_deg']:.4f} deg")
+        for entry in result.factors:
+            print(f"  {entry.kind:<9} {entry.expression} = 0: closest at row "
+                  f"{entry.closest_row}, {entry.closest_deg:.4f} deg")
         return 0
     q = _angles(robot, args.at)
     result = distance(robot, q)
     if args.json:
-        print(json.dumps({"robot": robot.name, **_plain(result)}))
+        print(json.dumps(result.to_json()))
         return 0
     print(f"Distance of {robot.name} at {args.at} deg to each singularity (joint degrees, "
           "every joint weighted equally, limits ignored):")
-    for entry in result["factors"]:
-        measure = entry["measure"]
-        extra = (f"; {measure['name']} = {float(measure['value']):.6g} {measure['unit']}"
+    for entry in result.factors:
+        measure = entry.measure
+        extra = (f"; {measure.name} = {float(measure.value):.6g} {measure.unit}"
                  if measure else "")
-        limits = "" if entry["nearest_within_limits"] else " (outside the joint limits)"
-        print(f"  {entry['kind']:<9} {entry['expression']} = 0: "
-              f"{float(entry['joint_distance_deg']):.4f} deg, nearest at "
-              f"{np.round(entry['nearest_deg'], 4).tolist()}{limits}{extra}")
-    print(f"sigma_min(J) = {float(result['sigma_min']):.6g}")
+        limits = "" if entry.nearest_within_limits else " (outside the joint limits)"
+        print(f"  {entry.kind:<9} {entry.expression} = 0: "
+              f"{float(entry.joint_distance_deg):.4f} deg, nearest at "
+              f"{np.round(entry.nearest_deg, 4).tolist()}{limits}{extra}")
+    print(f"sigma_min(J) = {float(result.sigma_min):.6g}")
     return 0
 
 

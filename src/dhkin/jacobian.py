@@ -37,8 +37,9 @@ from . import _kernels
 from .kinematics import chain_walk, forward_kinematics, frames_symbolic
 from .model.dh import DHTable, reference_point
 
-__all__ = ["jacobian", "jacobian_numpy", "jacobian_compiled", "finite_difference_jacobian",
-           "jacobian_symbolic", "jacobian_hessian", "COMPILED_THRESHOLD"]
+__all__ = ["jacobian", "reference_position", "jacobian_numpy", "jacobian_compiled",
+           "finite_difference_jacobian", "jacobian_symbolic", "jacobian_hessian",
+           "COMPILED_THRESHOLD"]
 
 #: Batches at least this large use the compiled loop.
 COMPILED_THRESHOLD = 4096
@@ -46,11 +47,9 @@ COMPILED_THRESHOLD = 4096
 CHUNK = 8192
 
 
-def jacobian_numpy(table: DHTable, q: np.ndarray, point: str | int = "flange") -> np.ndarray:
-    """Whole-array numpy Jacobian for a flat batch ``q`` (N, n); returns (N, 6, n).
-
-    The plain vectorized method: one pass over the joints, each step on all N rows.
-    """
+def _walk(table: DHTable, q: np.ndarray, point: str | int):
+    """One chain walk of a flat batch ``q`` (N, n): the joint axes and points (N, n, 3) and
+    the position (N, 3) of the reference point ``point``, with its :class:`ReferencePoint`."""
     ref = reference_point(table, point)
     chain = table.chain
     count = q.shape[0]
@@ -62,9 +61,34 @@ def jacobian_numpy(table: DHTable, q: np.ndarray, point: str | int = "flange") -
         axes[:, i], origins[:, i] = axis, origin
         if i + 1 == ref.frame:
             tip_rotation, tip_position = rotation, position
-    tip = tip_position + tip_rotation @ ref.offset
-    out = np.zeros((count, 6, table.n))
-    prismatic = chain.prismatic
+    return axes, origins, tip_position + tip_rotation @ ref.offset, ref
+
+
+def reference_position(table: DHTable, q, point: str | int = "flange") -> np.ndarray:
+    """The position (..., 3), metres, base frame, of the reference point ``point`` at ``q``.
+
+    ``q`` has shape (..., n) (radians, metres for prismatic joints); ``point`` as in
+    :func:`jacobian` (``"flange"``, ``"wrist-center"`` or a frame index k: the origin of
+    frame k). This is the point whose velocity the rows 0-2 of ``jacobian(table, q, point)``
+    give: the one home of "where is the reference point of a configuration".
+
+    >>> from dhkin import load_robot
+    >>> reference_position(load_robot("wam6"), np.zeros(6), "wrist-center").round(4).tolist()
+    [0.5068, 0.0, 0.3]
+    """
+    q = table.check_q(q)
+    flat = q.reshape(-1, table.n)
+    return _walk(table, flat, point)[2].reshape(q.shape[:-1] + (3,))
+
+
+def jacobian_numpy(table: DHTable, q: np.ndarray, point: str | int = "flange") -> np.ndarray:
+    """Whole-array numpy Jacobian for a flat batch ``q`` (N, n); returns (N, 6, n).
+
+    The plain vectorized method: one pass over the joints, each step on all N rows.
+    """
+    axes, origins, tip, ref = _walk(table, q, point)
+    out = np.zeros((q.shape[0], 6, table.n))
+    prismatic = table.chain.prismatic
     linear = np.cross(axes, tip[:, None, :] - origins)
     linear[:, prismatic] = axes[:, prismatic]
     angular = axes.copy()

@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .jacobian import jacobian, jacobian_hessian
-from .kinematics import forward_kinematics, link_frames
-from .model.dh import DHTable, reference_point
+from .jacobian import jacobian, jacobian_hessian, reference_position
+from .kinematics import forward_kinematics
+from .model.dh import DHTable
 from .spatial import shift_reference_point, sign_normalised
+from .tolerances import PSEUDOINVERSE_CUTOFF, RELATIVE_RANK
 
 __all__ = ["singular_values", "smallest_singular_value", "condition_number",
            "manipulability", "manipulability_gradient", "velocity_ellipsoid", "lost_motion"]
@@ -97,10 +98,11 @@ def lost_motion(robot: DHTable, q, point="flange") -> dict:
 
     Returns a dict: ``"point"`` (3,) m, base frame; ``"jacobian"`` (6, n) for that point;
     ``"sigma"`` the singular values, largest first; ``"rank"`` (numerical, singular values
-    above ``1e-9`` times the largest); ``"lost"`` = ``[v; omega]``, the left singular
-    vector of the smallest singular value (unit length; sign such that its largest entry
-    is positive): the twist of the end effector the joints cannot produce; ``"null"``, the
-    right singular vector (joint rates that move nothing to first order, when singular).
+    above :data:`dhkin.tolerances.RELATIVE_RANK` times the largest); ``"lost"`` =
+    ``[v; omega]``, the left singular vector of the smallest singular value (unit length;
+    sign such that its largest entry is positive): the twist of the end effector the joints
+    cannot produce; ``"null"``, the right singular vector (joint rates that move nothing to
+    first order, when singular).
 
     >>> from dhkin import load_robot
     >>> info = lost_motion(load_robot("our"), [0.0] * 6)      # theta3 = 0: stretched elbow
@@ -110,12 +112,10 @@ def lost_motion(robot: DHTable, q, point="flange") -> dict:
     q = robot.check_q(q)
     if q.ndim != 1:
         raise ValueError(f"lost_motion takes one configuration of shape ({robot.n},)")
-    ref = reference_point(robot, point)
-    frame = link_frames(robot, q)[ref.frame]
-    target = frame[:3, 3] + frame[:3, :3] @ ref.offset
+    target = reference_position(robot, q, point)
     jac = shift_reference_point(jacobian(robot, q), target - forward_kinematics(robot, q)[:3, 3])
     u, sigma, vt = np.linalg.svd(jac)
-    rank = int(np.sum(sigma > 1e-9 * sigma[0]))
+    rank = int(np.sum(sigma > RELATIVE_RANK * sigma[0]))
     lost, null = sign_normalised(u[:, -1]), sign_normalised(vt[-1])
     return {"point": target, "jacobian": jac, "sigma": sigma, "rank": rank, "lost": lost,
             "null": null}
@@ -132,4 +132,4 @@ def manipulability_gradient(robot: DHTable, q, jac=None) -> np.ndarray:
     jac = jacobian(robot, q) if jac is None else np.asarray(jac, dtype=float)
     w = float(manipulability(jac))
     hess = jacobian_hessian(robot, q, jac)
-    return w * np.einsum("ij,kji->k", np.linalg.pinv(jac, rcond=1e-12), hess)
+    return w * np.einsum("ij,kji->k", np.linalg.pinv(jac, rcond=PSEUDOINVERSE_CUTOFF), hess)

@@ -21,6 +21,8 @@ from __future__ import annotations
 __all__ = [
     "ZERO", "PARALLEL", "RELATIVE_RANK", "SINGULAR_VALUE", "SNAP", "ANGLE",
     "length_tolerance",
+    "PSEUDOINVERSE_CUTOFF", "ON_ZERO_SET", "PROJECTION_STEP", "ON_ARM_LINE",
+    "PARALLEL_AT_SINGULARITY", "NULL_MOTION_PART",
 ]
 
 # --- general ------------------------------------------------------------------------------
@@ -46,6 +48,37 @@ SNAP = 1e-9
 
 #: Two angles (rad) are the same when they differ by less than this.
 ANGLE = 1e-12
+
+
+# --- measures, distance to singularities and their classes ------------------------------
+
+#: ``numpy.linalg.pinv`` cutoff (dimensionless): singular values below this times the
+#: largest count as zero in the pseudoinverse of J (:func:`dhkin.measures.manipulability_gradient`).
+PSEUDOINVERSE_CUTOFF = 1e-12
+
+#: A configuration is on the zero set of a factor of det J (or of each factor of a
+#: condition) when every factor value there is below this; factors are scaled so that their
+#: largest coefficient is 1, so the value is of the order of one length-scale-free number.
+ON_ZERO_SET = 1e-9
+
+#: The projection onto a zero set (:mod:`dhkin.singularities.nearest`) has converged for a
+#: configuration when its step (rad, Euclidean norm in joint space) is below this. Newton's
+#: refinement stops at :data:`ANGLE`.
+PROJECTION_STEP = 1e-11
+
+#: Relative length tolerance (use with :func:`length_tolerance`): a point lies on an axis or
+#: in a plane of the arm, two points coincide, or a length is zero, when the distance (m) is
+#: below this times the arm's length scale.
+ON_ARM_LINE = 1e-9
+
+#: Two joint axes, or a lost motion and a line, are parallel at a singular configuration
+#: (dimensionless ``|u x v|`` of unit vectors) when below this: looser than
+#: :data:`PARALLEL`, since the configuration is only as exact as the root it came from.
+PARALLEL_AT_SINGULARITY = 1e-7
+
+#: A joint takes part in the null motion of J when its entry of the null vector (scaled to
+#: largest entry 1, dimensionless) is above this.
+NULL_MOTION_PART = 1e-6
 
 
 def length_tolerance(relative: float, scale: float) -> float:

@@ -28,7 +28,9 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 * :mod:`~dhkin.singularities.parameters`: det J in DH symbols (``a2``, ``d5``, ...), for
   ``analyse(robot, parameters="symbolic")``.
 * :mod:`~dhkin.singularities.proximity`: :func:`distance` (joint degrees from ``q`` to each
-  singularity) and :func:`path_distances`.
+  singularity) and :func:`path_distances`, over :mod:`~dhkin.singularities.geometry` (the
+  wrist point, the shoulder reach), :mod:`~dhkin.singularities.compiled`,
+  :mod:`~dhkin.singularities.nearest` and :mod:`~dhkin.singularities.measure`.
 
 >>> from dhkin import load_robot
 >>> result = analyse(load_robot("wam6"))
@@ -39,7 +41,7 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 from .analysis import analyse
 from .classify import KINDS
 from .exact import jacobian_in_frame
-from .proximity import distance, path_distances
+from .proximity import DistanceResult, PathDistanceResult, distance, path_distances
 from .report import report_text
 from .result import (
     Condition,
@@ -69,4 +71,6 @@ __all__ = [
     "TrigVariables",
     "distance",
     "path_distances",
+    "DistanceResult",
+    "PathDistanceResult",
 ]

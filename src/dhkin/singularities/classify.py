@@ -7,8 +7,8 @@ Classes (``kind``), decided from the geometry at a point of each factor's zero s
 ---------------------------------------------------------------------------------------
 At a configuration ``q*`` where the factor vanishes (other joints random, so that only that
 factor vanishes), let ``n`` be the null vector of ``J(q*)`` (the joint motion that moves
-nothing) and ``S`` the joints that take part in it (``|n_i| > 1e-6``, ``n`` scaled to
-largest entry 1). In order:
+nothing) and ``S`` the joints that take part in it (``|n_i|`` above
+:data:`dhkin.tolerances.NULL_MOTION_PART`, ``n`` scaled to largest entry 1). In order:
 
 1. ``wrist``: two of the axes of the last three joints, not parallel in general
    (:func:`generic_wrist_pairs`), are parallel at ``q*`` (collinear for a spherical wrist).
@@ -24,6 +24,12 @@ largest entry 1). In order:
 5. ``other``: anything else, and constant factors.
 
 For a redundant arm the rules run on a 6-joint sub-arm (``columns``: one joint locked).
+
+The wrist point, the shoulder point and the shoulder reach are those of
+:mod:`dhkin.singularities.geometry`, shared with the class measures of the distance to a
+singularity. Lengths (m) are compared with
+:func:`dhkin.tolerances.length_tolerance` of the arm's length scale; axes are parallel at
+the singular configuration below :data:`dhkin.tolerances.PARALLEL_AT_SINGULARITY`.
 """
 
 from __future__ import annotations
@@ -33,9 +39,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..jacobian import reference_position
 from ..kinematics import joint_axes
 from ..robot import Robot
-from ..spatial import nearest_point_to_lines, shift_reference_point
+from ..spatial import shift_reference_point
+from ..tolerances import (
+    NULL_MOTION_PART,
+    ON_ARM_LINE,
+    PARALLEL,
+    PARALLEL_AT_SINGULARITY,
+    ZERO,
+    length_tolerance,
+)
+from .geometry import shoulder_point, shoulder_point_of, wrist_point
 
 __all__ = ["KINDS", "Classification", "parallel_pairs", "generic_wrist_pairs", "classify"]
 
@@ -54,14 +70,15 @@ class Classification:
 
 def parallel_pairs(directions, joints) -> set[tuple[int, int]]:
     """Pairs ``(i, j)``, ``i < j`` from ``joints`` (0-based), whose axis directions
-    (``directions`` (n, 3), unit) are parallel (``|z_i x z_j| < 1e-7``).
+    (``directions`` (n, 3), unit) are parallel (``|z_i x z_j|`` below
+    :data:`dhkin.tolerances.PARALLEL_AT_SINGULARITY`).
 
     >>> parallel_pairs(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 0, -1.0]]), [0, 1, 2])
     {(0, 2)}
     """
     pairs = set()
     for i, j in itertools.combinations(joints, 2):
-        if np.linalg.norm(np.cross(directions[i], directions[j])) < 1e-7:
+        if np.linalg.norm(np.cross(directions[i], directions[j])) < PARALLEL_AT_SINGULARITY:
             pairs.add((i, j))
     return pairs
 
@@ -94,18 +111,20 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
     new_pairs = parallel_pairs(directions, wrist_joints) - generic_pairs
     _, _, vt = np.linalg.svd(robot.jacobian(q)[np.ix_(rows, columns)])
     null = vt[-1] / np.max(np.abs(vt[-1]))
-    taking_part = [columns[i] for i in range(count) if abs(null[i]) > 1e-6]
+    taking_part = [columns[i] for i in range(count) if abs(null[i]) > NULL_MOTION_PART]
     null_joints = tuple(i + 1 for i in taking_part)
     first, arm_joints = columns[0], columns[1:count - 3]
     if new_pairs:
         i, j = sorted(new_pairs)[0]
-        collinear = np.linalg.norm(np.cross(directions[i], points[j] - points[i])) < 1e-7
+        collinear = np.linalg.norm(np.cross(directions[i], points[j] - points[i])) < (
+            length_tolerance(PARALLEL_AT_SINGULARITY, robot.length_scale))
         if collinear:
             text = (f"the axes of joints {i + 1} and {j + 1} are collinear: turning one can be "
                     "undone by turning the other, so the wrist loses a rotation")
         else:
             family = [k + 1 for k in columns
-                      if np.linalg.norm(np.cross(directions[k], directions[i])) < 1e-7]
+                      if np.linalg.norm(np.cross(directions[k], directions[i]))
+                      < PARALLEL_AT_SINGULARITY]
             text = (f"the axes of joints {i + 1} and {j + 1} are parallel, so joints "
                     f"{', '.join(map(str, family))} all turn about parallel axes; parallel "
                     f"axes give only three independent motions (two translations and a "
@@ -133,30 +152,6 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
                           "rules name", null_joints)
 
 
-def _wrist_point(robot: Robot, q) -> tuple[str, np.ndarray]:
-    """The wrist centre, or the origin of frame ``n-2`` (5 joints or more), of frame
-    ``n-1`` (3 or 4 joints: a point of the last axis), or the tool point (1 or 2 joints)."""
-    frames = robot.frames(q)
-    if robot.wrist_center_frame is not None:
-        return "the wrist centre", frames[robot.wrist_center_frame][:3, 3]
-    if robot.n <= 2:
-        return "the tool point", robot.fk(q)[:3, 3]
-    frame = robot.n - 2 if robot.n >= 5 else robot.n - 1
-    return f"the origin of frame {frame}", frames[frame][:3, 3]
-
-
-def _shoulder_point(directions, points, wrist) -> np.ndarray:
-    """Where axes 1 and 2 come closest (the middle of their common normal), or, when they
-    are parallel (or there is one joint), the foot of the wrist point on axis 1."""
-    if len(points) > 1 and np.linalg.norm(np.cross(directions[0], directions[1])) > 1e-9:
-        try:
-            return nearest_point_to_lines(points[:2], directions[:2])[0]
-        except ValueError:  # nearly parallel: no well-defined nearest point
-            pass
-    axis = directions[0] / np.linalg.norm(directions[0])
-    return points[0] + axis * float(np.dot(wrist - points[0], axis))
-
-
 def _stretched(robot: Robot, q, directions, points, columns, rows) -> str | None:
     """The elbow rules: the arm stretched out or folded back (None if not).
 
@@ -165,29 +160,32 @@ def _stretched(robot: Robot, q, directions, points, columns, rows) -> str | None
     (b) Three consecutive parallel axes of the arm lie in one plane, as in a planar arm
     stretched out or folded back.
     """
-    name, wrist = _wrist_point(robot, q)
-    shoulder = _shoulder_point(directions, points, wrist)
-    tip = robot.fk(q)[:3, 3]
+    point = wrist_point(robot)
+    name, wrist = point.name, point.position(robot, q)
+    shoulder = shoulder_point(directions, points, wrist)
+    tip = reference_position(robot, q)
+    length = length_tolerance(ON_ARM_LINE, robot.length_scale)
     jac = shift_reference_point(robot.jacobian(q)[:, columns], wrist - tip)[rows]  # J at W
     u, sigma, _ = np.linalg.svd(jac)
     lost_task = np.zeros(6)
     lost_task[rows] = u[:, len(sigma) - 1]
     lost = lost_task[:3]
     line = wrist - shoulder
-    if np.linalg.norm(lost) > 0.5 and np.linalg.norm(line) > 1e-9:
+    if np.linalg.norm(lost) > 0.5 and np.linalg.norm(line) > length:
         if np.linalg.norm(np.cross(lost, line)) / (np.linalg.norm(lost) *
-                                                    np.linalg.norm(line)) < 1e-7:
+                                                    np.linalg.norm(line)) < (
+                PARALLEL_AT_SINGULARITY):
             return (f"the arm is stretched out or folded back: {name} is as far from the "
                     "shoulder as it can get, or as near, so it cannot move along the line from "
                     "the shoulder to the wrist")
     arm = columns[1:len(columns) - 1] if len(columns) > 4 else columns[1:]
     for i, j, k in zip(arm, arm[1:], arm[2:], strict=False):
-        if (np.linalg.norm(np.cross(directions[i], directions[j])) < 1e-9
-                and np.linalg.norm(np.cross(directions[j], directions[k])) < 1e-9):
+        if (np.linalg.norm(np.cross(directions[i], directions[j])) < PARALLEL
+                and np.linalg.norm(np.cross(directions[j], directions[k])) < PARALLEL):
             normal = np.cross(directions[i], points[j] - points[i])
-            if np.linalg.norm(normal) < 1e-12:
+            if np.linalg.norm(normal) < length_tolerance(ZERO, robot.length_scale):
                 continue
-            if abs(np.dot(normal, points[k] - points[i])) / np.linalg.norm(normal) < 1e-9:
+            if abs(np.dot(normal, points[k] - points[i])) / np.linalg.norm(normal) < length:
                 return (f"the arm is stretched out or folded back: the parallel axes of joints "
                         f"{i + 1}, {j + 1} and {k + 1} lie in one plane, so the planar chain "
                         "they form cannot move its end along its own line")
@@ -196,22 +194,14 @@ def _stretched(robot: Robot, q, directions, points, columns, rows) -> str | None
 
 def _shoulder_place(robot: Robot, q, directions, points, first: int = 0) -> str:
     """Which point of the arm has reached the first axis, or the plane through it parallel
-    to the next axis."""
-    frames = robot.frames(q)
-    candidates = []
-    if robot.wrist_center_frame is not None:
-        candidates.append(("the wrist centre", frames[robot.wrist_center_frame][:3, 3]))
-    for k in (robot.n - 2, robot.n - 1, robot.n - 3):
-        if k > 1:
-            candidates.append((f"the origin of frame {k}", frames[k][:3, 3]))
-    normal = np.cross(directions[first], directions[first + 1])
+    to the next axis (:func:`dhkin.singularities.geometry.shoulder_point_of`)."""
     a, b = first + 1, first + 2
-    for name, point in candidates:
-        offset = point - points[first]
-        distance = np.linalg.norm(np.cross(directions[first], offset))
-        if distance < 1e-9:
-            return f"{name} lies on the axis of joint {a}"
-        if np.linalg.norm(normal) > 1e-9 and abs(offset @ normal) / np.linalg.norm(normal) < 1e-9:
-            return (f"{name} lies in the plane through the axis of joint {a} parallel to the "
-                    f"axis of joint {b} ({distance:.4g} m from axis {a})")
-    return f"the wrist has reached a plane through the axis of joint {a}"
+    point = shoulder_point_of(robot, q, first)
+    if point is None:
+        return f"the wrist has reached a plane through the axis of joint {a}"
+    position = point.position(robot, q)
+    distance = np.linalg.norm(np.cross(directions[first], position - points[first]))
+    if distance < length_tolerance(ON_ARM_LINE, robot.length_scale):
+        return f"{point.name} lies on the axis of joint {a}"
+    return (f"{point.name} lies in the plane through the axis of joint {a} parallel to the "
+            f"axis of joint {b} ({distance:.4g} m from axis {a})")
