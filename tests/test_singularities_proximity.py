@@ -4,6 +4,7 @@ the SVD at the nearest point, and the CLI's one-line errors."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -14,14 +15,18 @@ from dhkin import load_robot
 from dhkin.cli import main
 from dhkin.measures import smallest_singular_value
 from dhkin.model.paths import PathFileError, read_path
-from dhkin.singularities.proximity import distance, path_distances
+from dhkin.singularities.geometry import shoulder_point_of, wrist_point
+from dhkin.singularities.proximity import distance, distance_model, path_distances
 
 OUR = load_robot("our")
 A2, A3, D5 = 0.43, 0.336, 0.115
 
 
 def by_kind(result, kind):
-    return next(f for f in result["factors"] if f["kind"] == kind)
+    """The first entry of one kind: of a result record, or of its JSON (a dict)."""
+    if isinstance(result, dict):
+        return next(f for f in result["factors"] if f["kind"] == kind)
+    return result.factor(kind)[0]
 
 
 def wrapped(x):
@@ -36,9 +41,9 @@ def test_one_variable_factors_are_exact():
         entry = by_kind(result, kind)
         # the zeros of sin(theta) are 0 and 180 deg: brute force over them
         expected = np.min(np.abs(wrapped(q_deg[:, k, None] - np.array([0.0, 180.0]))), axis=1)
-        assert np.allclose(entry["joint_distance_deg"], expected, atol=1e-9)
-        assert np.max(entry["sigma_min_nearest"]) < 1e-9
-        moved = np.abs(wrapped(entry["nearest_deg"] - q_deg))
+        assert np.allclose(entry.joint_distance_deg, expected, atol=1e-9)
+        assert np.max(entry.sigma_min_nearest) < 1e-9
+        moved = np.abs(wrapped(entry.nearest_deg - q_deg))
         assert np.allclose(np.delete(moved, k, axis=1), 0, atol=1e-9)
 
 
@@ -62,19 +67,19 @@ def dense_shoulder_distance(q_deg, step=0.25):
                                    [-20, -170, 120, -160, 90, 0], [0, 10, 20, 30, 40, 50]])
 def test_shoulder_distance_matches_a_dense_search(q_deg):
     entry = by_kind(distance(OUR, np.radians(q_deg)), "shoulder")
-    found = float(entry["joint_distance_deg"])
+    found = float(entry.joint_distance_deg)
     brute = dense_shoulder_distance(np.array(q_deg, dtype=float))
     assert found <= brute + 1e-9          # never worse than the dense search
     assert found >= brute - 0.3           # and the grid (0.25 deg) comes close to it
-    assert float(entry["residual"]) < 1e-9
-    assert float(entry["sigma_min_nearest"]) < 1e-9
+    assert float(entry.residual) < 1e-9
+    assert float(entry.sigma_min_nearest) < 1e-9
     # the Lagrange condition: q - q* is normal to the zero set at q*
-    nearest = np.radians(entry["nearest_deg"])
+    nearest = np.radians(entry.nearest_deg)
     t2, t3, t4 = nearest[1:4]
     gradient = np.array([-A2 * np.sin(t2) - A3 * np.sin(t2 + t3) - D5 * np.cos(t2 + t3 + t4),
                          -A3 * np.sin(t2 + t3) - D5 * np.cos(t2 + t3 + t4),
                          -D5 * np.cos(t2 + t3 + t4)])
-    offset = np.radians(wrapped(np.array(q_deg[1:4]) - entry["nearest_deg"][1:4]))
+    offset = np.radians(wrapped(np.array(q_deg[1:4]) - entry.nearest_deg[1:4]))
     assert np.linalg.norm(np.cross(offset, gradient)) < 1e-8 * max(1, np.linalg.norm(offset))
 
 
@@ -83,18 +88,18 @@ def test_measures_against_closed_forms():
     result = distance(OUR, q)
     t2, t3, t4, t5 = q[:, 1], q[:, 2], q[:, 3], q[:, 4]
     # shoulder: the reach of the origin of frame 5 is a2 c2 + a3 c23 - d5 s234
-    shoulder = by_kind(result, "shoulder")["measure"]
+    shoulder = by_kind(result, "shoulder").measure
     reach = A2 * np.cos(t2) + A3 * np.cos(t2 + t3) - D5 * np.sin(t2 + t3 + t4)
-    assert shoulder["unit"] == "m" and np.allclose(shoulder["value"], np.abs(reach), atol=1e-12)
+    assert shoulder.unit == "m" and np.allclose(shoulder.value, np.abs(reach), atol=1e-12)
     # elbow: |SW| = sqrt(a2^2 + a3^2 + 2 a2 a3 c3), stretched a2 + a3, folded a2 - a3
-    elbow = by_kind(result, "elbow")["measure"]
+    elbow = by_kind(result, "elbow").measure
     sw = np.sqrt(A2 ** 2 + A3 ** 2 + 2 * A2 * A3 * np.cos(t3))
     expected = np.minimum(np.abs(sw - (A2 + A3)), np.abs(sw - (A2 - A3)))
-    assert np.allclose(elbow["value"], expected, atol=1e-12)
+    assert np.allclose(elbow.value, expected, atol=1e-12)
     # wrist: axes 4 and 6 make the angle theta5 (as lines: at most 90 deg)
-    wrist = by_kind(result, "wrist")["measure"]
+    wrist = by_kind(result, "wrist").measure
     angle = np.degrees(np.abs(np.arcsin(np.sin(t5))))
-    assert wrist["unit"] == "deg" and np.allclose(wrist["value"], angle, atol=1e-9)
+    assert wrist.unit == "deg" and np.allclose(wrist.value, angle, atol=1e-9)
 
 
 @pytest.mark.parametrize("name", ["our", "ur5", "puma560", "wam6", "wam6_listing"])
@@ -102,36 +107,36 @@ def test_measures_vanish_at_the_nearest_singularity(name):
     robot = load_robot(name)
     q = np.random.default_rng(4).uniform(-np.pi, np.pi, (30, robot.n))
     result = distance(robot, q)
-    for entry in result["factors"]:
-        assert np.all(np.isfinite(entry["joint_distance_deg"]))
-        assert np.max(entry["residual"]) < 1e-9
-        assert np.max(entry["sigma_min_nearest"]) < 1e-8
-        if entry["measure"] is not None:
-            at = distance(robot, np.radians(entry["nearest_deg"]))
-            same = next(f for f in at["factors"] if f["expression"] == entry["expression"])
-            assert np.max(same["measure"]["value"]) < 1e-6
-            assert np.max(same["joint_distance_deg"]) < 1e-6
-    assert np.allclose(result["sigma_min"], smallest_singular_value(robot, q))
+    for entry in result.factors:
+        assert np.all(np.isfinite(entry.joint_distance_deg))
+        assert np.max(entry.residual) < 1e-9
+        assert np.max(entry.sigma_min_nearest) < 1e-8
+        if entry.measure is not None:
+            at = distance(robot, np.radians(entry.nearest_deg))
+            same = next(f for f in at.factors if f.expression == entry.expression)
+            assert np.max(same.measure.value) < 1e-6
+            assert np.max(same.joint_distance_deg) < 1e-6
+    assert np.allclose(result.sigma_min, smallest_singular_value(robot, q))
 
 
 def test_batched_shapes():
     q = np.zeros((2, 3, 6)) + np.radians([10, 20, 30, 40, 50, 60])
     result = distance(OUR, q)
-    assert result["sigma_min"].shape == (2, 3)
-    for entry in result["factors"]:
-        assert entry["joint_distance_deg"].shape == (2, 3)
-        assert entry["nearest_deg"].shape == (2, 3, 6)
-        assert entry["nearest_within_limits"].shape == (2, 3)
+    assert result.sigma_min.shape == (2, 3)
+    for entry in result.factors:
+        assert entry.joint_distance_deg.shape == (2, 3)
+        assert entry.nearest_deg.shape == (2, 3, 6)
+        assert entry.nearest_within_limits.shape == (2, 3)
 
 
 def test_path_closest_row_and_profile():
     path = np.radians([[0, -60, 30, 10, 20, 0], [0, -60, 5, 10, 2, 0], [0, -60, 60, 10, 40, 0]])
     result = path_distances(OUR, path)
     wrist = by_kind(result, "wrist")
-    assert wrist["closest"] == {"row": 1, "joint_distance_deg": pytest.approx(2.0)}
-    assert np.allclose(wrist["profile_deg"], [20, 2, 40])
-    each = [float(by_kind(distance(OUR, p), "shoulder")["joint_distance_deg"]) for p in path]
-    assert np.allclose(by_kind(result, "shoulder")["profile_deg"], each)
+    assert (wrist.closest_row, wrist.closest_deg) == (1, pytest.approx(2.0))
+    assert np.allclose(wrist.profile_deg, [20, 2, 40])
+    each = [float(by_kind(distance(OUR, p), "shoulder").joint_distance_deg) for p in path]
+    assert np.allclose(by_kind(result, "shoulder").profile_deg, each)
 
 
 def test_cli_distance_at_and_path(capsys, tmp_path):
@@ -191,4 +196,96 @@ def test_missing_path_file_is_one_line(capsys):
 
 def test_package_level_function():
     result = singularities.distance(OUR, np.radians([0, -60, 30, 10, 20, 0]))
-    assert by_kind(result, "wrist")["joint_distance_deg"] == pytest.approx(20.0)
+    assert by_kind(result, "wrist").joint_distance_deg == pytest.approx(20.0)
+
+
+# ----- the wrist point and the shoulder reach: one rule, shared with the classification ---
+
+PUBLISHED = "tests/data/arms/{}.yaml"
+
+
+def test_planar_elbow_measure_is_the_reach_from_axis_1():
+    """Axes 1 and 2 of a planar arm are parallel: the elbow measure is the wrist point's
+    distance from axis 1 (|a1 + a2 e^(i theta2)|) against a1 + a2 and |a1 - a2|. Measured
+    from axis 2 it was the constant a2, and the measure was 0 everywhere."""
+    arm = load_robot("planar3r")
+    q = np.random.default_rng(5).uniform(-np.pi, np.pi, (50, 3))
+    elbow = by_kind(distance(arm, q), "elbow").measure
+    a1, a2 = 0.5, 0.4
+    reach = np.sqrt(a1 ** 2 + a2 ** 2 + 2 * a1 * a2 * np.cos(q[:, 1]))
+    expected = np.minimum(np.abs(reach - (a1 + a2)), np.abs(reach - abs(a1 - a2)))
+    assert np.allclose(elbow.value, expected, atol=1e-12) and elbow.value.max() > 0.1
+
+
+def test_four_joint_elbow_measure_uses_a_point_of_the_last_axis():
+    """The Orion 5's wrist point is the origin of frame 3 (on axis 4), as the classification
+    says: the origin of frame 2 lies on the elbow axis itself, at the fixed distance a2 from
+    axis 2, so the elbow measure with it was 0 everywhere."""
+    arm = load_robot(PUBLISHED.format("rawr_orion5"))
+    assert wrist_point(arm).point == 3
+    q = np.random.default_rng(6).uniform(-np.pi, np.pi, (50, 4))
+    elbow = by_kind(distance(arm, q), "elbow").measure
+    a2, a3 = 0.170384, -0.136307
+    reach = np.sqrt(a2 ** 2 + a3 ** 2 + 2 * a2 * a3 * np.cos(q[:, 2]))
+    expected = np.minimum(np.abs(reach - abs(a2 + a3)), np.abs(reach - abs(a2 - a3)))
+    assert np.allclose(elbow.value, expected, atol=1e-12) and elbow.value.max() > 0.1
+
+
+@pytest.mark.parametrize("name", ["rawr_orion5", "planar3", "kuka_youbot_arm", "ur3",
+                                  "abb_irb140", "kuka_kr5", "kinova_jaco2_6dof"])
+def test_published_measures_vanish_exactly_on_the_singularity(name):
+    """Every measure is 0 at the nearest singular configuration and not 0 everywhere."""
+    robot = load_robot(PUBLISHED.format(name))
+    q = np.random.default_rng(7).uniform(-np.pi, np.pi, (20, robot.n))
+    result = distance(robot, q)
+    for entry in result.factors:
+        if entry.measure is None:
+            continue
+        at = distance(robot, np.radians(entry.nearest_deg))
+        same = next(f for f in at.factors if f.expression == entry.expression)
+        assert np.max(same.measure.value) < 1e-6, entry.expression
+        assert np.max(entry.measure.value) > 1e-3, entry.expression
+
+
+def test_no_shoulder_measure_without_a_point_on_which_it_vanishes():
+    """The Jaco 2's shoulder factor vanishes with none of the wrist points in the shoulder
+    plane: no reach measures it (the smallest-reach candidate used to be reported, and was
+    not 0 on the singularity)."""
+    jaco = load_robot(PUBLISHED.format("kinova_jaco2_6dof"))
+    (shoulder,) = distance(jaco, np.zeros(6)).factor("shoulder")
+    assert shoulder.measure is None and shoulder.to_json()["measure"] is None
+
+
+@pytest.mark.parametrize("name", ["our", "ur5", "puma560", "wam6"])
+def test_shoulder_measure_and_classification_name_the_same_point(name):
+    """The classification's sentence and the shoulder measure speak of one point: the one
+    :func:`shoulder_point_of` finds where the factor vanishes."""
+    robot = load_robot(name)
+    model = distance_model(robot)
+    analysis = {f.kind: f for f in model.analysis.factors if f.variables}
+    for compiled, plan in zip(model.sets, model.plans, strict=True):
+        if compiled.set.kind == "shoulder":
+            assert plan.point.name in analysis["shoulder"].description
+            q = np.radians(by_kind(distance(robot, np.zeros(robot.n)), "shoulder").nearest_deg)
+            assert shoulder_point_of(robot, q) == plan.point
+
+
+def test_results_are_frozen_records_with_json():
+    result = distance(OUR, np.radians([[0, -60, 30, 10, 20, 0], [0, 0, 0, 0, 0, 0]]))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        result.sigma_min = None
+    data = result.to_json()
+    assert list(data) == ["robot", "factors", "sigma_min"]
+    assert list(data["factors"][0]) == ["expression", "kind", "joint_distance_deg",
+                                        "nearest_deg", "nearest_within_limits", "measure",
+                                        "residual", "sigma_min_nearest"]
+    json.dumps(data, allow_nan=False)
+    path = path_distances(OUR, np.radians([[0, -60, 30, 10, 20, 0], [0, 0, 0, 0, 0, 0]]))
+    assert list(path.to_json()) == ["robot", "rows", "factors", "sigma_min"]
+    assert path.to_json()["factors"][0]["closest"]["row"] in (0, 1)
+
+
+def test_distance_model_is_cached_per_table():
+    arm = load_robot("our")
+    assert distance_model(arm) is distance_model(arm)
+    assert distance_model(load_robot("our")) is not distance_model(arm)

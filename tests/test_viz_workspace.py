@@ -6,15 +6,16 @@ import numpy as np
 
 import dhkin
 from dhkin.singularities import analyse
-from dhkin.viz import ik_branches_slider_figure, planar_arm_figure, point_of, section_figure
+from dhkin.jacobian import reference_position
+from dhkin.viz import ik_branches_slider_figure, planar_arm_figure, section_figure
 from dhkin.zerosets import zero_curves
 
 
-def test_point_of_matches_jacobian_reference_points():
+def test_reference_position_matches_jacobian_reference_points():
     wam = dhkin.load_robot("wam6")
     q = np.random.default_rng(1).uniform(-np.pi, np.pi, (4, 6))
-    assert np.allclose(point_of(wam, q, "flange"), wam.fk(q)[:, :3, 3])
-    assert np.allclose(point_of(wam, q), wam.frames(q)[:, 4, :3, 3])
+    assert np.allclose(reference_position(wam, q, "flange"), wam.fk(q)[:, :3, 3])
+    assert np.allclose(reference_position(wam, q, "wrist-center"), wam.frames(q)[:, 4, :3, 3])
 
 
 def test_planar_arm_figure_draws_arms_circles_arrows():

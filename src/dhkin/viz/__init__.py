@@ -52,7 +52,6 @@ from .workspace import (
     ik_branches_slider_figure,
     null_motion_slider_figure,
     planar_arm_figure,
-    point_of,
     section_figure,
 )
 
@@ -68,6 +67,6 @@ __all__ = [
     "RENDERER_NAME", "BookRenderer", "use_book_renderer",
     "DEFAULT_HEIGHT", "PALETTE", "slider_figure",
     "duality_figure", "ik_branches_slider_figure", "null_motion_slider_figure",
-    "planar_arm_figure", "point_of",
+    "planar_arm_figure",
     "section_figure",
 ]

@@ -27,7 +27,7 @@ import plotly.graph_objects as go
 
 from ..ik import solve_batch
 from ..measures import velocity_ellipsoid
-from ..model.dh import reference_point
+from ..jacobian import reference_position
 from ..robot import Robot
 from ..statics import force_ellipsoid
 from .arm import arm_traces
@@ -43,22 +43,8 @@ from .scene import (
     slider_figure,
 )
 
-__all__ = ["planar_arm_figure", "section_figure", "ik_branches_slider_figure", "point_of",
+__all__ = ["planar_arm_figure", "section_figure", "ik_branches_slider_figure",
            "null_motion_slider_figure", "duality_figure"]
-
-
-def point_of(robot: Robot, q, point: str | int = "wrist-center") -> np.ndarray:
-    """The position (..., 3) m, base frame, of a reference point of ``robot`` at ``q`` (..., n).
-
-    ``point`` as in :meth:`Robot.jacobian`: ``"flange"``, ``"wrist-center"`` or a frame index.
-
-    >>> from dhkin import load_robot
-    >>> point_of(load_robot("wam6"), np.zeros(6)).round(4).tolist()
-    [0.5068, 0.0, 0.3]
-    """
-    ref = reference_point(robot, point)
-    frames = robot.frames(q)[..., ref.frame, :, :]
-    return frames[..., :3, 3] + np.einsum("...ij,j->...i", frames[..., :3, :3], ref.offset)
 
 
 def densified(line: np.ndarray, step_deg: float = 2.0) -> np.ndarray:
@@ -150,7 +136,7 @@ def section_figure(
     """The reachable set of a point when two joints sweep, and singular curves mapped into it.
 
     Joints ``joints`` (1-based) sweep a full turn each on a ``count x count`` grid, the others
-    stay at ``q0`` (radians). The point (``point`` as in :func:`point_of`) is drawn in the
+    stay at ``q0`` (radians). The point (``point`` as in :func:`dhkin.jacobian.reference_position`) is drawn in the
     vertical plane through the base z axis and its position at ``q0``: horizontal coordinate
     ``r`` (m, signed, along that plane), vertical ``z`` (m). ``curves`` are dicts
     ``{"kind", "label", "polylines"}`` with polylines ``(m, 2)`` in **degrees** of the two
@@ -164,14 +150,14 @@ def section_figure(
     """
     q0 = robot.check_q(q0)
     i, j = (robot.joint_index(k) for k in joints)
-    base = point_of(robot, q0, point)
+    base = reference_position(robot, q0, point)
     heading = np.array([base[0], base[1], 0.0])
     heading = heading / np.linalg.norm(heading) if np.linalg.norm(heading) > 1e-9 else \
         np.array([1.0, 0.0, 0.0])
     grid = np.linspace(-np.pi, np.pi, count)
     q = np.repeat(q0[None, :], count * count, axis=0)
     q[:, i], q[:, j] = np.repeat(grid, count), np.tile(grid, count)
-    pts = point_of(robot, q, point)
+    pts = reference_position(robot, q, point)
     fig = go.Figure(go.Scattergl(
         x=(pts @ heading).astype(np.float32), y=pts[:, 2].astype(np.float32), mode="markers",
         name=f"reachable (joints {joints[0]}, {joints[1]} sweep)",
@@ -183,7 +169,7 @@ def section_figure(
             line = densified(np.asarray(line, dtype=float))
             qc = np.repeat(q0[None, :], len(line), axis=0)
             qc[:, i], qc[:, j] = np.deg2rad(line[:, 0]), np.deg2rad(line[:, 1])
-            image = point_of(robot, qc, point)
+            image = reference_position(robot, qc, point)
             xs += list(image @ heading) + [np.nan]
             ys += list(image[:, 2]) + [np.nan]
         fig.add_trace(go.Scatter(
@@ -291,7 +277,7 @@ def null_motion_slider_figure(
     ``q`` (n,) radians; ``direction`` (n,) joint rates, normalised here to unit length (the
     null vector of J at a singular ``q``). ``t`` is the joint-space distance moved, shown in
     degrees on the slider. The path of the reference point ``point`` (as in
-    :func:`point_of`) over all the steps is drawn too: along a null motion it stays put to
+    :func:`dhkin.jacobian.reference_position`) over all the steps is drawn too: along a null motion it stays put to
     first order. Kernel-free (:func:`slider_figure`).
 
     >>> from dhkin import load_robot
@@ -306,7 +292,7 @@ def null_motion_slider_figure(
     amounts = np.asarray(amounts_deg, dtype=float).reshape(-1)
     path_q = q[None, :] + np.deg2rad(amounts)[:, None] * direction[None, :]
     frames, flanges = robot.frames(path_q), robot.fk(path_q)
-    path = point_of(robot, path_q, point).astype(np.float32)
+    path = reference_position(robot, path_q, point).astype(np.float32)
     trail = go.Scatter3d(x=path[:, 0], y=path[:, 1], z=path[:, 2], mode="lines+markers",
                          name="path of the point", line={"color": PALETTE["z_axis"], "width": 4},
                          marker={"size": 3, "color": PALETTE["z_axis"]})
@@ -332,7 +318,7 @@ def duality_figure(
 ) -> go.Figure:
     """The velocity ellipsoid (left) and the force ellipsoid (right) of ``robot`` at ``q``.
 
-    Both from the Jacobian at ``point`` (as in :func:`point_of`), restricted to the columns
+    Both from the Jacobian at ``point`` (as in :func:`dhkin.jacobian.reference_position`), restricted to the columns
     of ``joints`` (1-based; default all) and to the rows of ``part`` (``"linear"``: m/s per
     rad/s and N per N m; ``"angular"``: rad/s per rad/s and N m per N m). Each ellipsoid is
     drawn at the point, scaled so that its longest semi-axis is ``length`` metres on the
@@ -348,7 +334,7 @@ def duality_figure(
     """
     q = robot.check_q(q)
     columns = [robot.joint_index(k) for k in (joints or range(1, robot.n + 1))]
-    centre = point_of(robot, q, point)
+    centre = reference_position(robot, q, point)
     jac = robot.jacobian(q, point=point)[:, columns]
     v_radii, axes = velocity_ellipsoid(jac, part)
     f_radii, _ = force_ellipsoid(jac, part)
