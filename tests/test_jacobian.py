@@ -23,6 +23,7 @@ from dhkin.jacobian import (
     jacobian,
     jacobian_compiled,
     jacobian_numpy,
+    reference_position,
 )
 
 SHIPPED = dhkin.shipped_robots()
@@ -303,3 +304,21 @@ def test_flip_in_a_robot_file_is_validated(tmp_path):
     arm = dhkin.load_robot(path)
     assert arm.joints[0].flip and arm.joints[0].sign == -1
     np.testing.assert_allclose(arm.fk([0.3])[:2, 3], [np.cos(0.3), -np.sin(0.3)], atol=1e-15)
+
+
+@pytest.mark.parametrize("name, point", [("wam6", "flange"), ("wam6", "wrist-center"),
+                                         ("ur5", 3), ("wam7", "wrist-center"),
+                                         ("planar3r", 0)])
+def test_reference_position_is_the_point_whose_velocity_the_jacobian_gives(name, point):
+    """Rows 0-2 of ``jacobian(q, point)`` are the derivative of ``reference_position``
+    (central differences), and the batched call is the row-by-row one."""
+    robot = dhkin.load_robot(name)
+    q = np.random.default_rng(8).uniform(-np.pi, np.pi, (3, robot.n))
+    h = 1e-6
+    for row in q:
+        numeric = np.stack([(reference_position(robot, row + h * e, point)
+                             - reference_position(robot, row - h * e, point)) / (2 * h)
+                            for e in np.eye(robot.n)], axis=1)
+        assert np.allclose(numeric, robot.jacobian(row, point=point)[:3], atol=1e-8)
+    each = np.array([reference_position(robot, row, point) for row in q])
+    assert np.allclose(reference_position(robot, q[None], point)[0], each, atol=1e-15)

@@ -6,8 +6,10 @@ from __future__ import annotations
 import numpy as np
 
 import dhkin
+from dhkin.jacobian import reference_position
 from dhkin.measures import (
     condition_number,
+    lost_motion,
     manipulability,
     singular_values,
     smallest_singular_value,
@@ -50,3 +52,16 @@ def test_velocity_ellipsoid_axes():
     elbow = np.array([0.3, 0.5, np.pi / 2 + np.arctan(3 / 20), 0.1, 0.7, 0.2])
     r, _ = velocity_ellipsoid(robot.jacobian(elbow, point="wrist-center"))
     assert r[-1] < 1e-12 < r[-2]
+
+
+def test_lost_motion_reference_point_is_the_point_of_the_jacobian():
+    """``lost_motion(point=k)`` is about the point of the end effector at frame k's origin
+    now (:func:`dhkin.jacobian.reference_position`), and its J is the flange J moved there."""
+    wam = dhkin.load_robot("wam6")
+    q = np.radians([10, 20, 98.53, 40, 50, 60])
+    for point in ("flange", "wrist-center", 3):
+        info = lost_motion(wam, q, point=point)
+        assert np.allclose(info["point"], reference_position(wam, q, point))
+        assert np.allclose(info["jacobian"][3:], wam.jacobian(q)[3:])
+    assert np.allclose(lost_motion(wam, q, "wrist-center")["jacobian"],
+                       wam.jacobian(q, point="wrist-center"))

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
+import pytest
 import sympy as sp
 
 import dhkin
@@ -13,6 +16,12 @@ from dhkin.singularities.classify import (
     generic_wrist_pairs,
     parallel_pairs,
 )
+from dhkin.singularities.geometry import (
+    distance_from_shoulder_axis,
+    shoulder_reach,
+    wrist_point,
+)
+from dhkin.singularities.proximity import distance_model
 
 OUR = dhkin.load_robot("our")
 WAM = dhkin.load_robot("wam6")
@@ -57,3 +66,61 @@ def test_parallel_pairs():
     directions = np.array([[0, 0, 1.0], [0, 1.0, 0], [0, 0, -1.0], [1e-9, 0, 1.0]])
     assert parallel_pairs(directions, [0, 1, 2, 3]) == {(0, 2), (0, 3), (2, 3)}
     assert generic_wrist_pairs(OUR, np.full(6, 0.3)) == set()
+
+
+def scaled(robot, factor):
+    """The same arm with every length times ``factor`` (angles unchanged)."""
+    joints = tuple(dataclasses.replace(j, a=j.a * factor, d=j.d * factor) for j in robot.joints)
+    base, tool = robot.base.copy(), robot.tool.copy()
+    base[:3, 3] *= factor
+    tool[:3, 3] *= factor
+    return dataclasses.replace(robot, joints=joints, base=base, tool=tool)
+
+
+def shoulder_configuration():
+    theta2, theta3 = WAM.symbols[1:3]
+    shoulder_factor = (sp.sqrt(sp.Rational(304525, 1000000)) * sp.cos(theta2)
+                       - sp.Rational(45, 1000) * sp.cos(theta2 + theta3)
+                       + sp.Rational(3, 10) * sp.sin(theta2 + theta3))
+    q = np.deg2rad([10, 70, 0, 40, 50, 60])
+    q[2] = FactorSolver(shoulder_factor, WAM).roots_for(theta3, q)[0] + 1e-12  # a float root
+    return q
+
+
+def test_lengths_are_compared_relative_to_the_arm():
+    """The same WAM, 10^8 times larger, at a root 1e-12 rad off: its wrist centre is on axis
+    1 up to about 1e-12 times its size, far above the old absolute 1e-9 m, so the sentence
+    fell back to "the wrist has reached a plane"; relative to the length scale it is the
+    same sentence at every size."""
+    q = np.degrees(shoulder_configuration())
+    for factor in (1, 1e8, 1e-4):
+        arm = scaled(WAM, factor)
+        assert arm.length_scale == pytest.approx(WAM.length_scale * factor)
+        shoulder = named(arm, q)
+        assert shoulder.kind == "shoulder", factor
+        assert shoulder.description.startswith("the wrist centre lies on the axis of joint 1")
+
+
+@pytest.mark.parametrize("name, point", [
+    ("planar2r", "flange"), ("planar3r", 2), ("tests/data/arms/rawr_orion5.yaml", 3),
+    ("tests/data/arms/kuka_youbot_arm.yaml", 3), ("ur5", 4), ("puma560", "wrist-center"),
+    ("wam7", "wrist-center")])
+def test_one_wrist_point_for_the_classes_and_the_measures(name, point):
+    """The classification's wrist point (its sentences) and the elbow measure's point are
+    one rule: :func:`dhkin.singularities.geometry.wrist_point`."""
+    robot = dhkin.load_robot(name)
+    assert wrist_point(robot).point == point
+    plans = [p for p in distance_model(robot).plans if p is not None and p.kind == "elbow"] if (
+        robot.n >= 3) else []
+    assert all(p.point == wrist_point(robot) for p in plans)
+
+
+def test_shoulder_reach_is_the_distance_from_the_shoulder_plane():
+    z = np.array([[0.0, 0, 1], [0, 1, 0], [0, 1, 0]])
+    points = np.zeros((3, 3))
+    assert shoulder_reach(z, points, np.array([0.3, 0.1, 0.5])) == pytest.approx(-0.3)  # z1 x z2 = -x
+    assert shoulder_reach(z, points, np.array([0.0, 0.7, 0.5])) == pytest.approx(0.0)
+    parallel = np.array([[0.0, 0, 1], [0, 0, 1], [0, 0, 1]])   # a planar arm: from axis 1
+    assert shoulder_reach(parallel, points, np.array([0.3, 0.4, 0.5])) == pytest.approx(0.5)
+    assert distance_from_shoulder_axis(parallel, points + [[0, 0, 0], [1, 0, 0], [0, 0, 0]],
+                                       np.array([0.3, 0.4, 0.0])) == pytest.approx(0.5)

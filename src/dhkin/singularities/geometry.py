@@ -115,9 +115,9 @@ def shoulder_reach(directions: np.ndarray, points: np.ndarray, point: np.ndarray
     distance from axis ``a`` where the two axes are parallel (``|z_a x z_b|`` below
     :data:`dhkin.tolerances.PARALLEL`). Zero on a shoulder singularity.
 
-    >>> z = np.array([[0.0, 0, 1], [0, 1, 0]])              # axis 1 up, axis 2 along y
+    >>> z = np.array([[0.0, 0, 1], [0, 1, 0]])       # axis 1 up, axis 2 along y: z1 x z2 = -x
     >>> shoulder_reach(z, np.zeros((2, 3)), np.array([0.3, 0.1, 0.5])).round(12).tolist()
-    0.3
+    -0.3
     """
     z1, z2 = directions[..., first, :], directions[..., first + 1, :]
     normal = np.cross(z1, z2)
