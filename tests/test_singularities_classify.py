@@ -118,7 +118,7 @@ def test_one_wrist_point_for_the_classes_and_the_measures(name, point):
 def test_shoulder_reach_is_the_distance_from_the_shoulder_plane():
     z = np.array([[0.0, 0, 1], [0, 1, 0], [0, 1, 0]])
     points = np.zeros((3, 3))
-    assert shoulder_reach(z, points, np.array([0.3, 0.1, 0.5])) == pytest.approx(-0.3)  # z1 x z2 = -x
+    assert shoulder_reach(z, points, np.array([0.3, 0.1, 0.5])) == pytest.approx(-0.3)  # along -x
     assert shoulder_reach(z, points, np.array([0.0, 0.7, 0.5])) == pytest.approx(0.0)
     parallel = np.array([[0.0, 0, 1], [0, 0, 1], [0, 0, 1]])   # a planar arm: from axis 1
     assert shoulder_reach(parallel, points, np.array([0.3, 0.4, 0.5])) == pytest.approx(0.5)

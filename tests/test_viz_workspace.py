@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 import dhkin
-from dhkin.singularities import analyse
 from dhkin.jacobian import reference_position
+from dhkin.singularities import analyse
 from dhkin.viz import ik_branches_slider_figure, planar_arm_figure, section_figure
 from dhkin.zerosets import zero_curves
 

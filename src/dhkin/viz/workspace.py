@@ -26,8 +26,8 @@ import numpy as np
 import plotly.graph_objects as go
 
 from ..ik import solve_batch
-from ..measures import velocity_ellipsoid
 from ..jacobian import reference_position
+from ..measures import velocity_ellipsoid
 from ..robot import Robot
 from ..statics import force_ellipsoid
 from .arm import arm_traces
@@ -136,9 +136,10 @@ def section_figure(
     """The reachable set of a point when two joints sweep, and singular curves mapped into it.
 
     Joints ``joints`` (1-based) sweep a full turn each on a ``count x count`` grid, the others
-    stay at ``q0`` (radians). The point (``point`` as in :func:`dhkin.jacobian.reference_position`) is drawn in the
-    vertical plane through the base z axis and its position at ``q0``: horizontal coordinate
-    ``r`` (m, signed, along that plane), vertical ``z`` (m). ``curves`` are dicts
+    stay at ``q0`` (radians). The point (``point`` as in
+    :func:`dhkin.jacobian.reference_position`) is drawn in the vertical plane through the base
+    z axis and its position at ``q0``: horizontal coordinate ``r`` (m, signed, along that
+    plane), vertical ``z`` (m). ``curves`` are dicts
     ``{"kind", "label", "polylines"}`` with polylines ``(m, 2)`` in **degrees** of the two
     joints (what :func:`dhkin.zerosets.zero_curves` returns); each is mapped through the
     forward kinematics and drawn as a line. ``colours`` maps a kind to a colour.
@@ -277,8 +278,8 @@ def null_motion_slider_figure(
     ``q`` (n,) radians; ``direction`` (n,) joint rates, normalised here to unit length (the
     null vector of J at a singular ``q``). ``t`` is the joint-space distance moved, shown in
     degrees on the slider. The path of the reference point ``point`` (as in
-    :func:`dhkin.jacobian.reference_position`) over all the steps is drawn too: along a null motion it stays put to
-    first order. Kernel-free (:func:`slider_figure`).
+    :func:`dhkin.jacobian.reference_position`) over all the steps is drawn too: along a null
+    motion it stays put to first order. Kernel-free (:func:`slider_figure`).
 
     >>> from dhkin import load_robot
     >>> wam = load_robot("wam6")
@@ -318,9 +319,10 @@ def duality_figure(
 ) -> go.Figure:
     """The velocity ellipsoid (left) and the force ellipsoid (right) of ``robot`` at ``q``.
 
-    Both from the Jacobian at ``point`` (as in :func:`dhkin.jacobian.reference_position`), restricted to the columns
-    of ``joints`` (1-based; default all) and to the rows of ``part`` (``"linear"``: m/s per
-    rad/s and N per N m; ``"angular"``: rad/s per rad/s and N m per N m). Each ellipsoid is
+    Both from the Jacobian at ``point`` (as in :func:`dhkin.jacobian.reference_position`),
+    restricted to the columns of ``joints`` (1-based; default all) and to the rows of
+    ``part`` (``"linear"``: m/s per rad/s and N per N m; ``"angular"``: rad/s per rad/s and
+    N m per N m). Each ellipsoid is
     drawn at the point, scaled so that its longest semi-axis is ``length`` metres on the
     page (an infinite axis, at a singularity, is drawn ``length`` long and the others
     collapse to zero); the subplot titles give the true semi-axes. The axes of the two are
