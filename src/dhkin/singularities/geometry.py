@@ -136,9 +136,13 @@ def shoulder_point_of(robot: Robot, q, first: int = 0) -> ArmPoint | None:
     configurations of one shoulder factor), or None when none is.
 
     >>> from dhkin import load_robot
-    >>> ur5 = load_robot("ur5")                    # the factor a2 c2 + a3 c23 + d5 s234
-    >>> shoulder_point_of(ur5, np.radians([0.0, 0, 90, 0, 30, 0])).point
-    5
+    >>> from dhkin.singularities import distance
+    >>> ur5 = load_robot("ur5")            # a shoulder singularity: the nearest to some q
+    >>> shoulder = distance(ur5, np.radians([10.0, 20, 30, 40, 50, 60])).factor("shoulder")
+    >>> shoulder_point_of(ur5, np.radians(shoulder[0].nearest_deg)).name
+    'the origin of frame 5'
+    >>> shoulder_point_of(ur5, np.radians([0.0, 0, 90, 0, 30, 0])) is None   # not singular
+    True
     """
     q = robot.check_q(q)
     directions, points = joint_axes(robot, q)
