@@ -81,6 +81,7 @@ class Measure:
     unit: str
 
     def to_json(self) -> dict:
+        """``{"name", "value", "unit"}``, the value as a number or nested lists."""
         return {"name": self.name, "value": _json(self.value), "unit": self.unit}
 
 
@@ -106,6 +107,7 @@ class FactorDistance:
     sigma_min_nearest: np.ndarray | None = None
 
     def to_json(self) -> dict:
+        """The fields as JSON values, in this order (the checks only when made)."""
         data = {"expression": self.expression, "kind": self.kind,
                 "joint_distance_deg": _json(self.joint_distance_deg),
                 "nearest_deg": _json(self.nearest_deg),
@@ -157,6 +159,7 @@ class PathFactorDistance:
     sigma_min_nearest: float
 
     def to_json(self) -> dict:
+        """The fields as JSON values; ``closest`` as ``{"row", "joint_distance_deg"}``."""
         return {"expression": self.expression, "kind": self.kind,
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
