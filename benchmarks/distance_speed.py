@@ -6,7 +6,8 @@ For each shipped arm: the seconds of ``analyse(robot, parameters="symbolic")`` (
 numeric analysis, then the symbolic repetition of its exact part: ``seconds_symbolic``)
 and its ``cancelled`` list. For each 6-joint arm: the seconds of
 ``path_distances`` on a random path of ``--rows`` configurations (the analysis and the
-compilation are cached per arm and done before the clock starts), against the baseline in
+compilation are cached per table object, :func:`dhkin.model.cache.per_table`, and done
+before the clock starts), against the baseline in
 the same process: the same function called row by row on 500 rows, scaled to ``--rows``.
 """
 

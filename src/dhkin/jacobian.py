@@ -19,6 +19,8 @@ rate). The reference point is chosen with ``point``:
   :attr:`dhkin.model.DHTable.wrist_center_frame`). The last three joints turn about axes
   through it, so the top-right 3x3 block is zero: ``J = [[J11, 0], [J21, J22]]``.
 
+Where the reference point is at ``q`` (batched, metres) is :func:`reference_position`, the
+one home of that computation (the numpy Jacobian walks the chain through the same step).
 Point names are read by :func:`dhkin.model.dh.point_name` (``_`` and ``-`` alike, any
 case), the same parser for the numeric and the exact Jacobian.
 
