@@ -31,7 +31,9 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 * :mod:`~dhkin.singularities.analysis`: :func:`analyse`, the pipeline.
 * :mod:`~dhkin.singularities.report`: :func:`report_text` and :func:`symbolic_text`.
 * :mod:`~dhkin.singularities.proximity`: :func:`distance` (joint degrees from ``q`` to each
-  singularity) and :func:`path_distances`.
+  singularity) and :func:`path_distances`, over :mod:`~dhkin.singularities.geometry` (the
+  wrist point, the shoulder reach), :mod:`~dhkin.singularities.compiled`,
+  :mod:`~dhkin.singularities.nearest` and :mod:`~dhkin.singularities.measure`.
 
 >>> from dhkin import load_robot
 >>> result = analyse(load_robot("wam6"))
@@ -42,7 +44,7 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 from .analysis import analyse
 from .classify import KINDS
 from .exact import jacobian_in_frame
-from .proximity import distance, path_distances
+from .proximity import DistanceResult, PathDistanceResult, distance, path_distances
 from .report import report_text, symbolic_text
 from .result import (
     Condition,
@@ -75,4 +77,6 @@ __all__ = [
     "TrigVariables",
     "distance",
     "path_distances",
+    "DistanceResult",
+    "PathDistanceResult",
 ]
