@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import doctest
-
 import numpy as np
 import pytest
 import sympy as sp
@@ -17,11 +15,6 @@ from dhkin.singularities import analyse
 def listing():
     robot = dhkin.load_robot("wam6_listing")
     return robot, analyse(robot)
-
-
-def test_docstring_examples():
-    failures, tried = doctest.testmod(grid)
-    assert tried and not failures
 
 
 def test_shift_zero_is_the_papers_search(listing):

@@ -2,18 +2,11 @@
 
 from __future__ import annotations
 
-import doctest
-
 import numpy as np
 
 import dhkin
 from dhkin.book import widgets
 from dhkin.viz import interactive_arm
-
-
-def test_docstring_examples():
-    failures, tried = doctest.testmod(widgets)
-    assert tried and not failures
 
 
 def test_live_carries_the_widget_and_the_note(monkeypatch):

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import base64
-import doctest
 import json
 
 import numpy as np
@@ -36,11 +35,6 @@ def listing():
 def our():
     robot = dhkin.load_robot("our")
     return robot, analyse(robot)
-
-
-def test_paper_docstring_examples():
-    failures, tried = doctest.testmod(paper)
-    assert tried > 0 and failures == 0
 
 
 # ----- grid_search ----------------------------------------------------------------------

@@ -4,13 +4,16 @@ The package follows the book: the description of an arm (:mod:`dhkin.model`: the
 expression grammar of robot files, the DH table and its one numeric chain form), rigid-body
 maths (:mod:`dhkin.spatial`), forward kinematics (:mod:`dhkin.kinematics`), the geometric
 Jacobian (:mod:`dhkin.jacobian`), the :class:`Robot` that carries them (:mod:`dhkin.robot`),
-then singularities, inverse kinematics, redundancy and figures.
+then singularities, inverse kinematics, redundancy and figures. Every function of the
+functional layer takes a :class:`DHTable` (a :class:`Robot` is one); the named tolerances of
+all comparisons are in :mod:`dhkin.tolerances`.
 
 Conventions used throughout: joint angles in radians (degrees only on the command line and
 figure axes, always labelled), lengths in metres, Jacobian rows ``[v; omega]`` in the base
 frame, and the DH convention (standard or modified) stated in every robot file.
 """
 
+from .model import DHTable
 from .robot import (
     Joint,
     Robot,
@@ -21,13 +24,13 @@ from .robot import (
     shipped_robots,
 )
 
-__all__ = ["Joint", "Robot", "RobotFileError", "load_robot", "modified_from_standard",
+__all__ = ["DHTable", "Joint", "Robot", "RobotFileError", "load_robot", "modified_from_standard",
            "robot_from_dict", "shipped_robots"]
 __version__ = "0.1.0"
 
-_SUBMODULES = ("model", "spatial", "kinematics", "jacobian", "robot",
-               "singularities", "measures", "zerosets", "ik", "redundancy", "viz", "book",
-               "cli")
+_SUBMODULES = ("tolerances", "model", "spatial", "kinematics", "jacobian", "robot",
+               "singularities", "measures", "statics", "zerosets", "ik", "redundancy", "viz",
+               "book", "cli")
 
 
 def __getattr__(name: str):

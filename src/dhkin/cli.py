@@ -17,6 +17,7 @@ import time
 import numpy as np
 import sympy as sp
 
+from .book.tables import dh_rows
 from .ik import solve, swivel_angle
 from .model.dh import point_name
 from .model.files import InputFileError, read_bounded
@@ -25,10 +26,15 @@ from .robot import Robot, RobotFileError, load_robot, shipped_robots
 from .singularities import analyse, report_text
 from .singularities.parameters import symbolic_text
 from .singularities.proximity import distance, path_distances
+from .tolerances import SNAP
+
+__all__ = ["main", "build_parser", "HANDLERS", "CONVENTIONS_HELP", "MAX_POSE_BYTES"]
 
 #: Largest pose file (JSON) the CLI reads, in bytes; a 4x4 matrix needs well under 1 KiB.
 MAX_POSE_BYTES = 1 << 16
 
+#: The conventions (DH variants, units, Jacobian rows, ROBOT), the epilog of every
+#: command's ``--help``.
 CONVENTIONS_HELP = """\
 conventions:
   DH variants   each robot file says 'standard' (Spong/Siciliano: A_i = Rz(theta_i) Tz(d_i)
@@ -92,17 +98,8 @@ def _show(robot: Robot, args) -> int:
         print(f"about:  {robot.description}")
     header = ["joint", "type", "a [m]", "alpha [rad]", "d [m]", "theta [rad]",
               "offset", "limits [deg]"]
-    rows = []
-    for k, (joint, symbol) in enumerate(zip(robot.joints, robot.symbols, strict=True), 1):
-        lo, hi = robot.limits[k - 1]
-        if joint.revolute:
-            limit_text = f"{np.degrees(lo):.1f} .. {np.degrees(hi):.1f}"
-            d, theta = text(joint.d), f"{symbol}"
-        else:
-            limit_text = f"{lo:.3f} .. {hi:.3f} m"
-            d, theta = f"{symbol}", text(joint.theta)
-        rows.append([str(k), joint.type, text(joint.a), text(joint.alpha), d, theta,
-                     text(joint.offset), limit_text])
+    rows = [[str(r.number), r.type, r.a, r.alpha, r.d, r.theta, r.offset, r.limits]
+            for r in dh_rows(robot, text)]
     widths = [max(len(r[c]) for r in rows + [header]) for c in range(len(header))]
     print()
     print("  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
@@ -350,7 +347,18 @@ def _point(text: str) -> str | int:
         raise argparse.ArgumentTypeError(str(error)) from None
 
 
+def _add_at(parser) -> None:
+    """The ``--at DEG ...`` option (joint angles, degrees) of ``parser`` (or of a group)."""
+    parser.add_argument("--at", nargs="+", type=float, metavar="DEG",
+                        help="joint angles, degrees")
+
+
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``dhkin`` command: one subcommand per handler of
+    :data:`HANDLERS`, each taking a ``ROBOT`` (shipped name or file) and its options.
+
+    The book's command-line page is generated from it (``book/_ext/dhkin_reference.py``).
+    """
     parser = _Parser(
         prog="dhkin",
         description="Forward kinematics, geometric Jacobians and singularities of serial arms "
@@ -368,15 +376,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     command("show", "print the DH table, joint limits and source of a robot")
     p = command("fk", "flange pose T(q) at joint angles given in degrees")
-    p.add_argument("--at", nargs="+", type=float, metavar="DEG", help="joint angles, degrees")
+    _add_at(p)
     p.add_argument("--json", action="store_true", help='print {"transform": [[...4x4...]]}')
     p = command("jacobian", "geometric Jacobian J(q), rows [v; w] in the base frame")
-    p.add_argument("--at", nargs="+", type=float, metavar="DEG", help="joint angles, degrees")
+    _add_at(p)
     p.add_argument("--point", type=_point, default="flange",
                    help="reference point: flange (default), wrist-center or a frame index")
     p.add_argument("--symbolic", action="store_true", help="exact J in theta1..thetan")
     p.add_argument("--json", action="store_true", help='print {"jacobian": [[...6xn...]]}')
     p = command("singularities", "exact factored det J, singularity classes, verified")
+    snap = str(SNAP).replace("e-0", "e-")  # 1e-9, as people write it
     p.add_argument("--point", choices=["flange", "wrist-center"], default="flange",
                    help="reference point for J (det J is the same for both when the arm has "
                         "a spherical wrist; wrist-center shows the block decoupling)")
@@ -387,13 +396,12 @@ def build_parser() -> argparse.ArgumentParser:
                         "(comma-separated; default: the rows that are not identically zero)")
     p.add_argument("--exact-floats", action="store_true",
                    help="keep float constants as written (default: snap values within a "
-                        "relative 1e-9 of pi/2, sqrt(2)/2, 0, ... and say so in the notes)")
+                        f"relative {snap} of pi/2, sqrt(2)/2, 0, ... and say so in the notes)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p = command("distance", "distance from joint angles (or a path) to each singularity, "
                             "in joint degrees")
     where = p.add_mutually_exclusive_group(required=True)
-    where.add_argument("--at", nargs="+", type=float, metavar="DEG",
-                       help="joint angles, degrees")
+    _add_at(where)
     where.add_argument("--path", metavar="FILE",
                        help="CSV, one configuration per row (degrees), a header row allowed, "
                             f"at most {MAX_PATH_BYTES} bytes")
@@ -418,6 +426,8 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The function that runs each command: ``handler(robot, args)`` prints the result and
+#: returns the exit status.
 HANDLERS = {"show": _show, "fk": _fk, "jacobian": _jacobian, "singularities": _singularities,
             "ik": _ik, "distance": _distance}
 

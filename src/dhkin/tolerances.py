@@ -20,6 +20,7 @@ from __future__ import annotations
 
 __all__ = [
     "ZERO", "PARALLEL", "RELATIVE_RANK", "SINGULAR_VALUE", "SNAP", "ANGLE",
+    "FIGURE_LENGTH", "HELPER_AXIS", "SAME_DEGREES", "JOINT_LIMIT",
     "length_tolerance",
 ]
 
@@ -46,6 +47,28 @@ SNAP = 1e-9
 
 #: Two angles (rad) are the same when they differ by less than this.
 ANGLE = 1e-12
+
+# --- figures and book (dhkin.viz, dhkin.book, dhkin.cli) ------------------------------------
+
+#: Figures: a length below this, relative to the arm's length scale (so times
+#: :attr:`dhkin.model.DHTable.length_scale`, m; see :func:`length_tolerance`), is zero: the
+#: last three joint axes meet (a wrist centre) when the point nearest to all three is this
+#: close to each, and a point this close to the base's z axis has no horizontal heading.
+FIGURE_LENGTH = 1e-9
+
+#: Figures: the in-plane axes of a drawn plane start from the cross product of its unit
+#: normal with the base's z axis; when that product's norm (dimensionless, the sine of their
+#: angle) is below this, the x axis is used instead. Well above rounding, to keep the
+#: drawn axes well conditioned.
+HELPER_AXIS = 1e-6
+
+#: Figures: two angles on an axis in degrees are the same when they differ by less than
+#: this (deg); e.g. a zero found at -180 deg is also marked at +180 deg.
+SAME_DEGREES = 1e-9
+
+#: A joint value is outside its limits only when it passes a limit by more than this (rad
+#: for revolute joints, m for prismatic ones): values on a limit up to rounding are inside.
+JOINT_LIMIT = 1e-12
 
 
 def length_tolerance(relative: float, scale: float) -> float:

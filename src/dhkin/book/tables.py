@@ -3,19 +3,22 @@
 The book never retypes a DH table: it renders the robot file with :func:`dh_table`.
 Values are the exact ones from the file, printed in LaTeX (``\\sqrt{0.55^2 + ...}``
 becomes its exact simplified form); lengths in metres, angles in radians with the joint
-limits also in degrees.
+limits also in degrees. :func:`dh_rows` is the one place where a table's rows become text
+cells: :func:`dh_table` prints them in LaTeX for the book, ``dhkin show`` as plain text.
 """
 
 from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import sympy as sp
 
 from ..robot import Robot
 
-__all__ = ["dh_table", "latex", "verdict_table"]
+__all__ = ["DHRow", "dh_rows", "dh_table", "latex", "verdict_table"]
 
 
 def latex(value: sp.Expr | None) -> str:
@@ -35,6 +38,56 @@ def latex(value: sp.Expr | None) -> str:
     return sp.latex(value)
 
 
+@dataclass(frozen=True)
+class DHRow:
+    """One joint's row of a DH table, every cell as text.
+
+    ``number`` is the joint's 1-based number; ``a`` (m), ``alpha`` (rad), ``d`` (m) and
+    ``theta`` (rad) are the row's parameters, where the joint variable's cell (``theta`` of
+    a revolute joint, ``d`` of a prismatic one) holds the variable's symbol and ``offset``
+    the constant added to it; ``limits`` are degrees (``"-170.0 .. 170.0"``) for a revolute
+    joint and metres (``"0.000 .. 0.500 m"``) for a prismatic one. For the modified
+    convention ``a`` and ``alpha`` are ``a_{i-1}`` and ``alpha_{i-1}``.
+    """
+
+    number: int
+    type: str
+    a: str
+    alpha: str
+    d: str
+    theta: str
+    offset: str
+    limits: str
+    revolute: bool
+    offset_is_zero: bool
+
+
+def dh_rows(robot: Robot, value: Callable[[sp.Expr | None], str],
+            symbol: Callable[[sp.Symbol], str] = str) -> list[DHRow]:
+    """The rows of ``robot``'s DH table, one :class:`DHRow` per joint.
+
+    ``value`` prints an exact value of the file (or ``None``, the missing cell of a joint
+    variable), ``symbol`` the joint variable's symbol.
+
+    >>> from dhkin import load_robot
+    >>> row = dh_rows(load_robot("planar2r"), sp.sstr)[1]
+    >>> row.a, row.theta, row.limits
+    ('2/5', 'theta2', '-180.0 .. 180.0')
+    """
+    rows = []
+    for k, (joint, variable) in enumerate(zip(robot.joints, robot.symbols, strict=True), 1):
+        lo, hi = robot.limits[k - 1]
+        if joint.revolute:
+            d, theta = value(joint.d), symbol(variable)
+            limits = f"{math.degrees(lo):.1f} .. {math.degrees(hi):.1f}"
+        else:
+            d, theta = symbol(variable), value(joint.theta)
+            limits = f"{lo:.3f} .. {hi:.3f} m"
+        rows.append(DHRow(k, joint.type, value(joint.a), value(joint.alpha), d, theta,
+                          value(joint.offset), limits, joint.revolute, joint.offset == 0))
+    return rows
+
+
 def dh_table(robot: Robot) -> str:
     """The DH table of ``robot`` as a Markdown table (with ``$...$`` maths).
 
@@ -46,18 +99,12 @@ def dh_table(robot: Robot) -> str:
     header = (f"| $i$ | type | ${a_name}$ (m) | ${alpha_name}$ (rad) | $d_i$ (m) "
               r"| $\theta_i$ (rad) | limits (deg) |")
     lines = [header, "|---|---|---|---|---|---|---|"]
-    for k, (joint, symbol) in enumerate(zip(robot.joints, robot.symbols, strict=True), 1):
-        variable = sp.latex(symbol)
-        offset = "" if joint.offset == 0 else f" + {latex(joint.offset)}"
-        if joint.revolute:
-            d, theta = f"${latex(joint.d)}$", f"${variable}{offset}$"
-        else:
-            d, theta = f"${variable}{offset}$", f"${latex(joint.theta)}$"
-        lo, hi = robot.limits[k - 1]
-        limits = (f"{math.degrees(lo):.1f} .. {math.degrees(hi):.1f}" if joint.revolute
-                  else f"{lo:.3f} .. {hi:.3f} m")
-        lines.append(f"| {k} | {joint.type} | ${latex(joint.a)}$ | ${latex(joint.alpha)}$ "
-                     f"| {d} | {theta} | {limits} |")
+    for row in dh_rows(robot, latex, sp.latex):
+        offset = "" if row.offset_is_zero else f" + {row.offset}"
+        d, theta = ((f"${row.d}$", f"${row.theta}{offset}$") if row.revolute
+                    else (f"${row.d}{offset}$", f"${row.theta}$"))
+        lines.append(f"| {row.number} | {row.type} | ${row.a}$ | ${row.alpha}$ "
+                     f"| {d} | {theta} | {row.limits} |")
     return "\n".join(lines)
 
 

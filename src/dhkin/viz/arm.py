@@ -31,6 +31,7 @@ from IPython.display import display
 from ..kinematics import joint_axes, reach
 from ..model.dh import link_transform
 from ..robot import Robot
+from ..tolerances import FIGURE_LENGTH, length_tolerance
 from .scene import (
     DEFAULT_HEIGHT,
     PALETTE,
@@ -433,11 +434,12 @@ def wrist_axes_figure(robot: Robot, q, *, height: int = DEFAULT_HEIGHT) -> go.Fi
     closest = np.linalg.solve(system, rhs)
     distances = [np.linalg.norm(np.cross(directions[i], closest - points[i]))
                  for i in range(robot.n - 3, robot.n)]
-    label = "wrist centre" if max(distances) < 1e-9 else "closest point to the three axes"
+    meet = max(distances) < length_tolerance(FIGURE_LENGTH, robot.length_scale)
+    label = "wrist centre" if meet else "closest point to the three axes"
     traces.append(go.Scatter3d(x=[closest[0]], y=[closest[1]], z=[closest[2]], mode="markers",
                                name=label, marker={"size": 7, "color": PALETTE["accent"],
                                                    "symbol": "x"}))
-    if max(distances) < 1e-9:
+    if meet:
         title = f"{robot.name}: the last three axes meet at the wrist centre"
     else:
         shown = ", ".join(f"{1000 * x:.0f}" for x in distances)

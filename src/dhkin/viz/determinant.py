@@ -18,6 +18,7 @@ from IPython.display import display
 from ..kinematics import joint_axes, reach
 from ..measures import lost_motion
 from ..robot import Robot
+from ..tolerances import HELPER_AXIS, SAME_DEGREES
 from ..zerosets import angle_text, determinant_grid, zeros_along
 from .arm import arm_traces
 from .scene import (
@@ -309,6 +310,25 @@ def interactive_determinant(
     return box
 
 
+def _plane_trace(plane: tuple, half_width: float) -> go.Mesh3d:
+    """A translucent square of the plane ``(point, normal)`` (m), ``2 * half_width`` m wide
+    and centred on the point."""
+    centre, normal = (np.asarray(p, dtype=float) for p in plane)
+    normal = normal / np.linalg.norm(normal)
+    e1 = np.cross(normal, [0.0, 0.0, 1.0])
+    if np.linalg.norm(e1) < HELPER_AXIS:
+        e1 = np.cross(normal, [1.0, 0.0, 0.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(normal, e1)
+    corners = np.array([centre + half_width * (a * e1 + b * e2)
+                        for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))], dtype=np.float32)
+    return go.Mesh3d(
+        x=corners[:, 0], y=corners[:, 1], z=corners[:, 2], i=[0, 0], j=[1, 2], k=[2, 3],
+        color=PALETTE["muted"], opacity=0.25, name="plane", showlegend=True,
+        hoverinfo="skip", flatshading=True,
+    )
+
+
 def lost_motion_figure(
     robot: Robot,
     q,
@@ -348,20 +368,7 @@ def lost_motion_figure(
         traces.append(line_trace(segment(o - 0.6 * size * z, o + 0.6 * size * z),
                             f"axis of joint {i + 1}", axis_colours[k % 3], 5, "dash"))
     if plane is not None:
-        centre, normal = (np.asarray(p, dtype=float) for p in plane)
-        normal = normal / np.linalg.norm(normal)
-        e1 = np.cross(normal, [0.0, 0.0, 1.0])
-        if np.linalg.norm(e1) < 1e-6:
-            e1 = np.cross(normal, [1.0, 0.0, 0.0])
-        e1 /= np.linalg.norm(e1)
-        e2 = np.cross(normal, e1)
-        corners = np.array([centre + 0.8 * size * (a * e1 + b * e2)
-                            for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))], dtype=np.float32)
-        traces.append(go.Mesh3d(
-            x=corners[:, 0], y=corners[:, 1], z=corners[:, 2], i=[0, 0], j=[1, 2], k=[2, 3],
-            color=PALETTE["muted"], opacity=0.25, name="plane", showlegend=True,
-            hoverinfo="skip", flatshading=True,
-        ))
+        traces.append(_plane_trace(plane, 0.8 * size))
     named = {"reference point": info["point"], **(marks or {})}
     for k, (name, where) in enumerate(named.items()):
         where = np.asarray(where, dtype=np.float32)
@@ -442,7 +449,7 @@ def determinant_slice_figure(
         for angle, factor in zeros_along(robot, analysis.factors, variable, q):
             degrees = float(np.degrees(angle))
             marks.setdefault(factor.kind, []).append(degrees)
-            if abs(abs(degrees) - 180.0) < 1e-9:  # -180 and 180 are the same configuration
+            if abs(abs(degrees) - 180.0) < SAME_DEGREES:  # -180 and 180 are the same configuration
                 marks[factor.kind].append(-degrees)
     for kind, angles in marks.items():
         angles = np.asarray(angles, dtype=np.float32)

@@ -19,6 +19,7 @@ from ..kinematics import reach
 from ..measures import velocity_ellipsoid
 from ..redundancy import DampingSweep, swivel_circle
 from ..robot import Robot
+from ..tolerances import JOINT_LIMIT
 from ..zerosets import angle_text
 from .arm import arm_traces
 from .scene import (
@@ -137,7 +138,7 @@ def _outside_limits(robot: Robot, q) -> list[int]:
     """1-based numbers of the joints of ``q`` (n,) outside their limits."""
     q = np.asarray(q, dtype=float)
     return [k + 1 for k in range(robot.n)
-            if q[k] < robot.limits[k, 0] - 1e-12 or q[k] > robot.limits[k, 1] + 1e-12]
+            if q[k] < robot.limits[k, 0] - JOINT_LIMIT or q[k] > robot.limits[k, 1] + JOINT_LIMIT]
 
 
 def _self_motion_traces(robot: Robot, q, circle, status_at) -> list:

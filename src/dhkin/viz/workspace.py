@@ -30,6 +30,7 @@ from ..measures import velocity_ellipsoid
 from ..model.dh import reference_point
 from ..robot import Robot
 from ..statics import force_ellipsoid
+from ..tolerances import FIGURE_LENGTH, length_tolerance
 from .arm import arm_traces
 from .motion import ellipsoid_wireframe
 from .scene import (
@@ -166,8 +167,8 @@ def section_figure(
     i, j = (robot.joint_index(k) for k in joints)
     base = point_of(robot, q0, point)
     heading = np.array([base[0], base[1], 0.0])
-    heading = heading / np.linalg.norm(heading) if np.linalg.norm(heading) > 1e-9 else \
-        np.array([1.0, 0.0, 0.0])
+    flat = np.linalg.norm(heading) <= length_tolerance(FIGURE_LENGTH, robot.length_scale)
+    heading = np.array([1.0, 0.0, 0.0]) if flat else heading / np.linalg.norm(heading)
     grid = np.linspace(-np.pi, np.pi, count)
     q = np.repeat(q0[None, :], count * count, axis=0)
     q[:, i], q[:, j] = np.repeat(grid, count), np.tile(grid, count)
