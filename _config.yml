@@ -69,6 +69,11 @@ sphinx:
   recursive_update: true
   local_extensions:
     dhkin_assets: book/_ext
+    # The Reference part: API pages from the docstrings (Sphinx autodoc)
+    # and the command-line page from dhkin.cli.build_parser (book/_ext/dhkin_reference.py).
+    # The build is offline (no intersphinx): references to numpy, sympy, plotly, ... and the
+    # standard library (the names of its EXTERNAL) stay unresolved, and only those.
+    dhkin_reference: book/_ext
   extra_extensions:
     - sphinx-mathjax-offline
     - sphinx_exercise
@@ -100,3 +105,9 @@ sphinx:
       use_fullscreen_button: true
     suppress_warnings:
       - myst.domains
+    # API pages: type hints in the signatures, short names shown (the targets are full),
+    # members in the order of the source.
+    autodoc_typehints: signature
+    autodoc_member_order: bysource
+    add_module_names: false
+    python_use_unqualified_type_names: true

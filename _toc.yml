@@ -26,4 +26,22 @@ parts:
       - file: book/your-arm
   - caption: Reference
     chapters:
+      - file: book/reference/cli
+      - file: book/reference/api
+        sections:
+          - file: book/reference/dhkin
+          - file: book/reference/dhkin-model
+          - file: book/reference/dhkin-spatial
+          - file: book/reference/dhkin-kinematics
+          - file: book/reference/dhkin-jacobian
+          - file: book/reference/dhkin-robot
+          - file: book/reference/dhkin-measures
+          - file: book/reference/dhkin-statics
+          - file: book/reference/dhkin-singularities
+          - file: book/reference/dhkin-zerosets
+          - file: book/reference/dhkin-ik
+          - file: book/reference/dhkin-redundancy
+          - file: book/reference/dhkin-viz
+          - file: book/reference/dhkin-book
+          - file: book/reference/dhkin-tolerances
       - file: book/bibliography

@@ -28,7 +28,8 @@ from .singularities.parameters import symbolic_text
 from .singularities.proximity import distance, path_distances
 from .tolerances import SNAP
 
-__all__ = ["main", "build_parser", "HANDLERS", "CONVENTIONS_HELP", "MAX_POSE_BYTES"]
+__all__ = ["main", "build_parser", "HANDLERS", "EXAMPLES", "CONVENTIONS_HELP",
+           "MAX_POSE_BYTES"]
 
 #: Largest pose file (JSON) the CLI reads, in bytes; a 4x4 matrix needs well under 1 KiB.
 MAX_POSE_BYTES = 1 << 16
@@ -426,6 +427,17 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: One example of each command (the arguments after ``dhkin``), shown with its output on
+#: the book's command-line page and run by ``tests/test_cli.py``.
+EXAMPLES = {
+    "show": "show planar2r",
+    "fk": "fk ur5 --at 0 -90 0 -90 0 0",
+    "jacobian": "jacobian planar2r --at 30 60",
+    "singularities": "singularities planar2r --task position",
+    "distance": "distance planar2r --at 30 10",
+    "ik": "ik puma560 --target-of 10 20 30 40 50 60 --within-limits",
+}
+
 #: The function that runs each command: ``handler(robot, args)`` prints the result and
 #: returns the exit status.
 HANDLERS = {"show": _show, "fk": _fk, "jacobian": _jacobian, "singularities": _singularities,
@@ -433,7 +445,12 @@ HANDLERS = {"show": _show, "fk": _fk, "jacobian": _jacobian, "singularities": _s
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``dhkin`` console script; returns the exit status."""
+    """Entry point of the ``dhkin`` console script; returns the exit status.
+
+    ``argv`` are the arguments after ``dhkin`` (default: ``sys.argv[1:]``). Results go to
+    stdout; errors are one line on stderr with status 2 (a bad robot file, bad angles, a
+    bad option), 130 after Ctrl-C.
+    """
     args = build_parser().parse_args(argv)
     try:
         robot = load_robot(args.robot)

@@ -1,7 +1,7 @@
 """Values for the book's text, glued by myst-nb where the book is built, ignored elsewhere.
 
 Exercise solutions quote computed values with MyST's ``{glue:text}`` role; the value comes
-from :func:`myst_nb.glue` in a hidden cell. myst-nb belongs to the book build (the ``book``
+from ``myst_nb.glue`` in a hidden cell. myst-nb belongs to the book build (the ``book``
 extra), not to the environments readers run the notebooks in: Binder installs only
 ``binder/requirements.txt``, Colab only dhkin. :func:`glue` is myst-nb's glue where myst-nb
 is installed and does nothing otherwise (``display=False`` glue shows nothing in Jupyter

@@ -3,7 +3,7 @@
 The paper (section VI.A.1, Table 4) keeps the points of a 1-degree grid where
 ``|det J11| < 1e-6``. Near a point of the zero set, ``|det| < delta`` holds in a band of
 half-width ``w = delta / |grad det|``; a grid of spacing ``h`` (radians) has ``1 / h**2``
-points per unit area, so a zero curve is expected to give
+points per unit area, so a zero curve is expected to give::
 
     N = (2 delta / h**2) * integral ds / |grad det|
 

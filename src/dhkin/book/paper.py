@@ -25,6 +25,7 @@ __all__ = ["CITATION", "DH_TABLES", "LISTING", "TABLE_4_DEG", "ARM_SINGULARITY_D
            "DET_OUR", "APPENDIX_A", "APPENDIX_B", "parse", "appendix_jacobian", "dh_rows",
            "grid_search"]
 
+#: The paper this book follows (arXiv:1707.04821), as cited in the chapters.
 CITATION = ("R. Yazdanpanah A., Geometric Jacobians Derivation and Kinematic Singularity "
             "Analysis for Smokie Robot Manipulator & the Barrett WAM, arXiv:1707.04821, 2017")
 
@@ -75,6 +76,8 @@ DET_OUR = ("0.00014448*sin(t5)*(168.0*sin(t2 + 2.0*t3) - 57.5*cos(t2 + t4) "
            "+ 215.0*sin(t2 + t3) + 57.5*cos(t2 + 2.0*t3 + t4) - 215.0*sin(t2 - 1.0*t3) "
            "- 168.0*sin(t2))")
 
+#: Appendix A: the WAM's 6x6 Jacobian as printed, one list of 6 entry strings per row
+#: (rows ``[v; omega]`` in the base frame, in ``t1..t6``); see :func:`appendix_jacobian`.
 APPENDIX_A = [
     ["-(sin(t1)*(1500*sin(t2 + t3) - 2250*cos(t2 + t3) + 2759*cos(t2)))/5000",
      "cos(t1)*((3*cos(t2 + t3))/10 + (9*sin(t2 + t3))/20 - (2759*sin(t2))/5000)",
@@ -96,6 +99,8 @@ APPENDIX_A = [
      "cos(t2 + t3)*cos(t5) - sin(t2 + t3)*cos(t4)*sin(t5)"],
 ]
 
+#: Appendix B: the OUR's 6x6 Jacobian as printed, in the same layout as
+#: :data:`APPENDIX_A`.
 APPENDIX_B = [
     ["(23*cos(t1))/200 + (23*cos(t1)*cos(t5))/200 - (43*cos(t2)*sin(t1))/100"
      " + (42*sin(t1)*sin(t2)*sin(t3))/125 - (23*cos(t2 + t3 + t4)*sin(t1)*sin(t5))/200"

@@ -191,6 +191,9 @@ def segment(start, end) -> np.ndarray:
 
 
 def line_trace(points, name, color, width=5, dash=None, text=None) -> go.Scatter3d:
+    """A 3D polyline through ``points`` (k, 3) m (NaN rows break it, see :func:`segment`)
+    named ``name`` in the legend, ``width`` px wide, ``dash`` a plotly dash style, and
+    ``text`` optional labels (k,) shown at the points."""
     points = np.asarray(points, dtype=np.float32).reshape(-1, 3)
     return go.Scatter3d(
         x=points[:, 0], y=points[:, 1], z=points[:, 2], mode="lines+text" if text else "lines",
