@@ -100,8 +100,8 @@ def test_reference_pages_and_toc_follow_pages():
     assert "book/reference/cli" in files
     for name in reference.PAGES:
         slug = name.replace(".", "-")
-        page = ROOT / "book" / "reference" / f"{slug}.rst"
-        assert f".. dhkin-api:: {name}\n" in page.read_text(), page
+        page = ROOT / "book" / "reference" / f"{slug}.md"
+        assert f"```{{eval-rst}}\n.. dhkin-api:: {name}\n```" in page.read_text(), page
         assert f"book/reference/{slug}" in files, slug
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shlex
 import subprocess
 import sys
 
@@ -12,7 +13,8 @@ import pytest
 import sympy as sp
 
 import dhkin
-from dhkin.cli import main
+from dhkin.book.tables import dh_rows
+from dhkin.cli import EXAMPLES, HANDLERS, build_parser, main
 
 
 def run(capsys, *argv):
@@ -137,3 +139,31 @@ def test_large_pose_file(tmp_path, capsys):
     path.write_text("[" + " " * (dhkin.cli.MAX_POSE_BYTES + 10) + "]")
     code, _, err = run(capsys, "ik", "wam6", "--pose", str(path))
     assert code == 2 and "file is too large" in err
+
+
+def test_every_command_has_an_example_that_parses():
+    """The book's command-line page shows dhkin.cli.EXAMPLES (and runs them)."""
+    parser = build_parser()
+    assert set(EXAMPLES) == set(HANDLERS)
+    for command, example in EXAMPLES.items():
+        args = parser.parse_args(shlex.split(example))
+        assert args.command == command
+
+
+def test_show_prints_rows_like_the_book(capsys):
+    """``dhkin show`` and the book's DH tables print the same rows (dhkin.book.tables)."""
+    robot = dhkin.load_robot("puma560")
+    code, out, _ = run(capsys, "show", "puma560")
+    assert code == 0
+    for row in dh_rows(robot, sp.sstr):
+        assert f"{row.number}  " in out and row.limits in out and row.a in out
+
+
+def test_at_is_one_option_everywhere():
+    parser = build_parser()
+    subcommands = next(a for a in parser._actions if a.dest == "command").choices
+    helps = {name: next(a for a in sub._actions if "--at" in a.option_strings)
+             for name, sub in subcommands.items()
+             if any("--at" in a.option_strings for a in sub._actions)}
+    assert set(helps) == {"fk", "jacobian", "distance"}
+    assert len({(a.nargs, a.type, a.metavar, a.help) for a in helps.values()}) == 1

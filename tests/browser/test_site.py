@@ -107,6 +107,10 @@ def test_pages_found(site, pages):
     """The site has the pages the book promises (a guard against testing an empty site)."""
     assert "book/intro.html" in pages
     assert "book/bibliography.html" in pages
+    # the Reference part: the command line and one API page per subpackage
+    assert "book/reference/cli.html" in pages
+    assert "book/reference/api.html" in pages
+    assert len([p for p in pages if p.startswith("book/reference/dhkin")]) >= 15
 
 
 def first_slider_figure(page):
