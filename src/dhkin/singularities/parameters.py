@@ -50,6 +50,8 @@ __all__ = [
 ]
 
 #: The values of ``analyse(..., parameters=...)``.
+#: The values of ``analyse(robot, parameters=...)``: ``"numeric"`` (factors in the table's
+#: numbers) or ``"symbolic"`` (also det J in the DH symbols ``a2, d5, ...``).
 PARAMETER_MODES = ("numeric", "symbolic")
 
 #: All six rows of J.
@@ -131,7 +133,7 @@ def symbolic_factorization(table: Robot, values: dict, rows: tuple[int, ...] = A
     equals ``constant * prod(form**multiplicity)``; ``blocks`` is ``{"det_J11": ...,
     "det_J22": ...}`` when a spherical wrist decouples J (``decouple`` and all six rows;
     else None). Forms are Fourier sums in the joint symbols with symbolic coefficients (see
-    :func:`_fourier_form`). The matrices are those the numeric analysis factors
+    ``_fourier_form``). The matrices are those the numeric analysis factors
     (:func:`~dhkin.singularities.factored.determinant_pieces`), for the same rows: this
     copy used to factor all six rows of J whatever the analysed task, so that the symbolic
     repetition of a planar arm's ``vx, vy, wz`` analysis failed (no symbolic form of its
@@ -274,7 +276,7 @@ def _in_ring(expression: sp.Expr, variables: TrigVariables) -> sp.Expr:
 
 
 def with_symbolic_parameters(analysis, parameters: str = "symbolic"):
-    """``analysis`` with :attr:`symbolic` set (``parameters="symbolic"``), for
+    """``analysis`` with its ``symbolic`` field set (``parameters="symbolic"``), for
     :func:`dhkin.singularities.analyse`; ValueError for an unknown mode."""
     if parameters not in PARAMETER_MODES:
         raise ValueError(f"unknown parameters {parameters!r}: use 'numeric' or 'symbolic'")
