@@ -2,9 +2,11 @@
 
 Run:  .venv/bin/python benchmarks/ik_speed.py [--count 2000] [--iterative 200] [--json out.json]
 
-For every arm the closed form covers (WAM-6 both tables, Puma 560, UR5, OUR, WAM-7 with
-joint 3 locked, WAM-7 by the swivel angle), in one process, on the same random targets
-(joint values uniform within the limits, fixed seed; the target is ``fk`` of them):
+For every arm the closed form covers, in every way it covers it (:func:`dhkin.ik.closed_forms`
+over the shipped robots and the published arms of tests/data/arms: the one list, shared with
+tests/test_ik.py), in one process, on the same random targets (joint values uniform within
+the limits, a locked joint at :data:`dhkin.ik.LOCK_PROBE`, fixed seed; the target is ``fk``
+of them):
 
 * closed form (:mod:`dhkin.ik`), the full solution set: microseconds per pose batched
   (``solve_batch`` over all targets, best of 3) and per single ``solve`` call (one pose at a
@@ -27,6 +29,7 @@ import argparse
 import json
 import platform
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -34,21 +37,19 @@ import dhkin
 from dhkin import ik
 from dhkin.redundancy import numeric_ik
 
-CASES = [
-    ("wam6", None, False),
-    ("wam6_listing", None, False),
-    ("puma560", None, False),
-    ("ur5", None, False),
-    ("our", None, False),
-    ("wam7", {3: 0.4}, False),
-    ("wam7", None, True),
-]
+PUBLISHED = sorted((Path(__file__).resolve().parents[1] / "tests" / "data" / "arms")
+                   .glob("*.yaml"))
 
 
-def label(name, lock, by_swivel) -> str:
-    if lock:
-        return f"{name} lock {','.join(f'q{k}' for k in lock)}"
-    return f"{name} swivel" if by_swivel else name
+def cases() -> list[tuple[str, dhkin.Robot, ik.ClosedForm]]:
+    """``(label, robot, form)`` for every way the closed form covers a shipped or published
+    arm (:func:`dhkin.ik.closed_forms`)."""
+    found = []
+    for name in dhkin.shipped_robots() + [str(p) for p in PUBLISHED]:
+        robot = dhkin.load_robot(name)
+        for form in ik.closed_forms(robot):
+            found.append((" ".join(filter(None, [Path(name).stem, form.label])), robot, form))
+    return found
 
 
 def wrapped(d):
@@ -146,8 +147,8 @@ def main() -> None:
     print(header)
     print(f"{'':18s} {'':5s} {'us/pose':>9s} {'us/call':>9s} {'ms':>8s}   {'ms/solve':>9s}")
     rows = {}
-    for name, lock, by_swivel in CASES:
-        robot = dhkin.load_robot(name)
+    for key, robot, form in cases():
+        lock, by_swivel = form.lock, form.swivel
         q, poses = targets(robot, lock, args.count, args.seed)
         closed = closed_form(robot, lock, by_swivel, q, poses)
         batch = closed.pop("batch")
@@ -164,7 +165,6 @@ def main() -> None:
             multi, multi_text = None, "(a continuum)"
         ratio = newton["ms_per_solve"] * 1e3 / closed["batch_us"]
         ratio_single = newton["ms_per_solve"] * 1e3 / closed["single_us"]
-        key = label(name, lock, by_swivel)
         rows[key] = {"closed_form": closed, "newton": newton, "dls": damped,
                      "multistart": multi, "ratio_batch": ratio, "ratio_single": ratio_single}
         print(f"{key:18s} {closed['mean_solutions']:5.2f} {closed['batch_us']:9.2f} "

@@ -4,8 +4,10 @@ What is pinned here:
 
 * every returned solution reproduces the target by forward kinematics (``Robot.fk``, not the
   solver's own check) to 1e-9 m and 1e-9 per rotation-matrix entry, on random targets of every
-  covered arm (WAM-6 both tables, Puma 560, UR5, OUR, WAM-7 with joint 3 locked, WAM-7 by the
-  swivel angle), and on singular and near-singular ones;
+  covered arm, in every way it is covered (:func:`dhkin.ik.closed_forms` over the shipped and
+  the published arms: WAM-6 both tables, Puma 560, UR5, OUR, UR3, UR10, the WAM-7 and the
+  LWR4 with joint 1, 2 or 3 locked and by the swivel angle), and on singular and
+  near-singular ones;
 * the configuration the target came from is among the solutions (up to 2 pi) whenever the
   target is not flagged singular;
 * singular targets (theta5 = 0, a stretched elbow, the wrist centre on axis 1, q = 0) do not
@@ -19,6 +21,7 @@ What is pinned here:
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -31,30 +34,27 @@ from dhkin.cli import main
 
 TOL = 1e-9
 TWO_PI = 2 * np.pi
-
-# (robot, lock, swivel?) for every covered case
-CASES = [
-    ("wam6", None, False),
-    ("wam6_listing", None, False),
-    ("puma560", None, False),
-    ("ur5", None, False),
-    ("our", None, False),
-    ("wam7", 3, False),
-    ("wam7", None, True),
-]
-CASE_IDS = ["wam6", "wam6_listing", "puma560", "ur5", "our", "wam7-lock3", "wam7-swivel"]
-METHOD = {"wam6": "spherical-wrist", "wam6_listing": "spherical-wrist",
-          "puma560": "spherical-wrist", "ur5": "three-parallel", "our": "three-parallel",
-          "wam7": "spherical-wrist"}
+PUBLISHED = sorted((Path(__file__).resolve().parent / "data" / "arms").glob("*.yaml"))
 
 _ROBOTS: dict[str, dhkin.Robot] = {}
 
 
 def robot(name: str) -> dhkin.Robot:
+    """A shipped robot by name, or a published arm by the path of its file."""
     if name not in _ROBOTS:
         _ROBOTS[name] = dhkin.load_robot(name)
     return _ROBOTS[name]
 
+
+# (robot, lock joint, swivel?) for every way the closed form covers a shipped or published arm
+FORMS = [(name, form) for name in dhkin.shipped_robots() + [str(p) for p in PUBLISHED]
+         for form in ik.closed_forms(robot(name))]
+CASES = [(name, form.lock_joint, form.swivel) for name, form in FORMS]
+CASE_IDS = ["-".join(filter(None, [Path(name).stem, form.label.replace(" ", "")]))
+            for name, form in FORMS]
+METHOD = {"wam6": "spherical-wrist", "wam6_listing": "spherical-wrist",
+          "puma560": "spherical-wrist", "ur5": "three-parallel", "our": "three-parallel",
+          "wam7": "spherical-wrist"}
 
 def wrapped_distance(solutions: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Largest joint difference (rad, modulo 2 pi) of each solution from q."""
@@ -96,9 +96,9 @@ def test_batch_round_trip_and_generator_on_random_targets(name, lock_joint, by_s
     poses = arm.fk(q)
     kwargs = {}
     if lock_joint is not None:
-        q[:, lock_joint - 1] = 0.4
+        q[:, lock_joint - 1] = ik.LOCK_PROBE
         poses = arm.fk(q)
-        kwargs["lock"] = {lock_joint: 0.4}
+        kwargs["lock"] = {lock_joint: ik.LOCK_PROBE}
     if by_swivel:
         kwargs["swivel"] = ik.swivel_angle(arm, q)
     batch = ik.solve_batch(arm, poses, **kwargs)
@@ -115,7 +115,7 @@ def test_batch_round_trip_and_generator_on_random_targets(name, lock_joint, by_s
     assert np.all(found | batch.singular), np.flatnonzero(~found & ~batch.singular)[:5]
     assert batch.singular.mean() < 0.01
     if lock_joint is not None:
-        assert np.all(flat[:, lock_joint - 1] == 0.4)
+        assert np.all(flat[:, lock_joint - 1] == ik.LOCK_PROBE)
     # a regular spherical-wrist arm has 8 solutions for most targets
     if name in ("wam6", "puma560"):
         assert np.mean(batch.count == 8) > 0.9
@@ -129,6 +129,8 @@ def test_every_solution_reproduces_the_target(name, lock_joint, by_swivel, data)
     arm = robot(name)
     q = np.array([data.draw(st.floats(lo, hi, allow_nan=False), label=f"q{k + 1}")
                   for k, (lo, hi) in enumerate(arm.limits)])
+    if lock_joint is not None:     # held where the form was found (test_wam7_lock_values)
+        q[lock_joint - 1] = ik.LOCK_PROBE
     result = solve_case(name, lock_joint, by_swivel, q)
     pose = arm.fk(q)
     position, rotation = fk_errors(arm, result.solutions, pose)
@@ -189,6 +191,22 @@ def test_modified_dh_base_and_tool_give_the_same_solutions():
     assert wrapped_distance(result.solutions, q).min() < 1e-9
 
 
+@pytest.mark.parametrize("joint", [1, 3])
+@pytest.mark.parametrize("value", [0.0, 0.4, np.pi / 2, -2.5])
+def test_wam7_lock_values(joint, value):
+    """Locking joint 1 or 3 leaves a covered arm at any value, the special ones included
+    (joint 2 held at 0 would line axes 1 and 3 up: ik.closed_forms probes at LOCK_PROBE)."""
+    arm = robot("wam7")
+    rng = np.random.default_rng(joint)
+    for q in sample(arm, rng, 20):
+        q[joint - 1] = value
+        result = solve_case("wam7", joint, False, q)
+        assert fk_errors(arm, result.solutions, arm.fk(q)) <= (TOL, TOL)
+        assert result.singular or wrapped_distance(result.solutions, q).min() < 1e-6
+    with pytest.raises(ValueError, match="coincide"):
+        ik.solve(arm, arm.fk(np.zeros(7)), lock={2: 0.0})
+
+
 def test_wam7_can_lock_another_joint():
     """Locking joint 1 leaves axes 2-4 for the position and 5-7 as the wrist."""
     wam7 = robot("wam7")
@@ -201,11 +219,21 @@ def test_wam7_can_lock_another_joint():
         ik.solve(wam7, wam7.fk(q), lock={5: 0.2})
 
 
-def test_compiled_fk_matches_robot_fk(shipped):
-    q = np.random.default_rng(1).uniform(-3, 3, size=(5, shipped.n))
-    fk = ik.compiled_fk(shipped)
-    for row in q:
-        np.testing.assert_allclose(fk(row), shipped.fk(row), atol=1e-14)
+def test_the_covered_arms_are_found_by_the_structure_detection():
+    """One list of covered arms (ik.closed_forms), shared with benchmarks/ik_speed.py; it holds
+    every case pinned before it was computed, and arms that are not covered have no form."""
+    assert {("wam6", None, False), ("wam6_listing", None, False), ("puma560", None, False),
+            ("ur5", None, False), ("our", None, False), ("wam7", 3, False),
+            ("wam7", None, True)} <= set(CASES)
+    methods = {(Path(name).stem, form.label): form.method for name, form in FORMS}
+    assert methods[("wam7", "swivel")] == methods[("kuka_lwr4", "swivel")] == "swivel"
+    assert methods[("ur3", "")] == methods[("ur10", "")] == "three-parallel"
+    for name in ("planar2r", "planar3r", str(PUBLISHED[0].parent / "stanford.yaml"),
+                 str(PUBLISHED[0].parent / "franka_panda.yaml")):
+        assert ik.closed_forms(robot(name)) == ()
+    for name, form in FORMS:
+        solver = ik.closed_form_ik(robot(name), form.lock, form.swivel)
+        assert solver.method == form.method
 
 
 def test_unreachable_target_gives_no_solution():
@@ -242,6 +270,17 @@ def test_singular_targets_are_flagged_and_solved(name, q, joint):
     assert len(result) >= 1
     assert fk_errors(arm, result.solutions, arm.fk(q)) <= (TOL, TOL)
     assert any(joint in note for note in result.notes if note.startswith("singular"))
+
+
+def test_double_root_on_a_short_lever_is_flagged():
+    """The LWR4 with joint 2 locked, elbow nearly straight (q4 = 1/32 rad) and q3 = 0: joint
+    3 has a double root on a 5 mm lever. It is flagged (and merged, so the generator is found
+    exactly) instead of two roots 1e-6 rad apart made by rounding."""
+    arm = robot(str(PUBLISHED[0].parent / "kuka_lwr4.yaml"))
+    q = np.array([0.0, ik.LOCK_PROBE, 0.0, 1 / 32, 0.0, 1.0, 0.0])
+    result = ik.solve(arm, arm.fk(q), lock={2: ik.LOCK_PROBE})
+    assert result.singular and any("theta3" in note for note in result.notes)
+    assert wrapped_distance(result.solutions, q).min() < 1e-12
 
 
 def test_wrist_centre_on_axis_1_is_a_shoulder_family():

@@ -8,24 +8,34 @@
   reasons given for arms that are not covered;
 * ``swivel.swivel_reference`` is the one home of the swivel reference direction: the
   kernel's P-local use, ``swivel_angle`` and ``redundancy.swivel_circle`` agree with it;
-* ``finish``: the FK check (``_kernels.chain_pose``) matches ``Robot.fk``, and
-  ``shift_into_limits`` moves by whole turns only.
+* ``selfmotion.swivel_points`` is the one home of the swivel geometry (S, E, W from the
+  solver's constants): it agrees with S, E, W found independently as the points nearest the
+  joint axes, on the WAM-7 and the published LWR4 (and the other published 7-joint arms,
+  which have no spherical shoulder and wrist, are refused by both);
+* ``finish``: the FK check (``finish.fk_error``) is the compiled twin of
+  ``spatial.pose_deviation`` of ``kinematics.compiled_fk``, and ``shift_into_limits``
+  moves by whole turns only.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import gc
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import dhkin
 from dhkin import ik
-from dhkin.ik import finish, structure, trig, vectors
+from dhkin.ik import api, finish, structure, trig, vectors
 from dhkin.ik.swivel import swivel_reference
+from dhkin.kinematics import compiled_fk, joint_axes
 from dhkin.redundancy import swivel_circle
-from dhkin.spatial import wrap_to_pi
+from dhkin.spatial import nearest_point_to_lines, pose_deviation, wrap_to_pi
+
+ARMS = Path(__file__).resolve().parent / "data" / "arms"
 
 _ROBOTS: dict[str, dhkin.Robot] = {}
 
@@ -71,6 +81,18 @@ def test_root_kinds():
     assert trig.roots(0.0, 0.0, 0.0, math.nan, True, 1.0)[2] == trig.FREE_ANGLE
     assert trig.roots(0.0, 0.0, 1.0, math.nan, True, 1.0)[2] == trig.NO_ROOT
     assert trig.roots(1e-9, 0.0, 0.0, math.nan, True, 1.0)[2] == trig.NEAR_FREE
+
+
+def test_a_double_root_within_the_rounding_of_a_short_lever():
+    """g^2 by difference cannot tell two roots apart below the rounding of c: with a lever
+    |(a, b)| of 5 mm on an arm of about 1 m, g/r = 1e-6 is still a double root, while on a
+    lever of 1 m it is two roots (the relative test alone would call both two roots)."""
+    for lever, kind in ((4.745e-3, trig.DOUBLE_ROOT), (1.0, trig.TWO_ROOTS)):
+        c = lever * math.cos(1e-6)                        # roots 1e-6 rad either side of 0
+        x1, x2, found = trig.roots(lever, 0.0, c, math.nan, True, 1.18)
+        assert found == kind
+        if kind == trig.DOUBLE_ROOT:
+            assert x1 == x2 == 0.0                        # merged
 
 
 def test_three_axes_inverts_the_product():
@@ -173,6 +195,21 @@ def test_detect_gives_every_reason():
     assert "spherical wrist" in str(error.value) and "parallel" in str(error.value)
 
 
+def test_solvers_are_cached_per_table_and_go_with_it():
+    """closed_form_ik uses the one cache policy (dhkin.model.cache.per_table): one solver per
+    table object and lock, and the solver does not keep its arm alive."""
+    arm = dhkin.load_robot("ur5")                      # a table object of its own
+    solver = ik.closed_form_ik(arm)
+    assert ik.closed_form_ik(arm, {}) is solver and solver.robot is arm
+    assert ik.closed_form_ik(dhkin.load_robot("ur5")) is not solver
+    size = api._solver.cache_size()
+    pose = arm.fk(np.full(6, 0.3))
+    del arm
+    gc.collect()
+    assert api._solver.cache_size() == size - 1 and solver.robot is None
+    assert len(solver.solve(pose)) == 8                # it still solves on its own
+
+
 def test_lock_is_checked_in_one_place():
     with pytest.raises(ValueError, match="1..7"):
         ik.solve(robot("wam7"), np.eye(4), lock={9: 0.0})
@@ -232,6 +269,53 @@ def test_swivel_angle_is_measured_from_the_fallback_when_sw_is_along_axis_1(moun
     np.testing.assert_allclose(ref, arm.chain.base[:3, 0], atol=1e-15)
 
 
+# ----- the swivel geometry: one home ------------------------------------------------------
+
+
+def nearest_point_geometry(arm, q):
+    """S, E, W of a 7-joint arm found without the solver: the points nearest axes 1-3 and
+    5-7, and the foot of S on axis 4 (the old second home, kept here as the reference)."""
+    directions, origins = joint_axes(arm, q)
+    shoulder, miss_s = nearest_point_to_lines(origins[:3], directions[:3])
+    wrist, miss_w = nearest_point_to_lines(origins[4:], directions[4:])
+    z4, o4 = directions[3], origins[3]
+    return shoulder, o4 + ((shoulder - o4) @ z4) * z4, wrist, max(miss_s, miss_w)
+
+
+@pytest.mark.parametrize("name", ["wam7", str(ARMS / "kuka_lwr4.yaml")])
+def test_swivel_points_agree_with_the_axes_at_q(name):
+    """On the WAM-7 (link offsets at the elbow) and the LWR4 (none), in both conventions:
+    the solver's S, E, W are where the axes at q meet, and swivel_circle uses them."""
+    arm = robot(name)
+    rng = np.random.default_rng(7)
+    for variant in (arm, dhkin.modified_from_standard(arm)):
+        qs = rng.uniform(arm.limits[:, 0], arm.limits[:, 1], (10, 7))
+        found = ik.swivel_points(variant, qs)
+        assert found.elbow.shape == found.wrist.shape == (10, 3)
+        for k, q in enumerate(qs):
+            shoulder, elbow, wrist, miss = nearest_point_geometry(variant, q)
+            assert miss < 1e-12
+            np.testing.assert_allclose(found.shoulder, shoulder, atol=1e-12)
+            np.testing.assert_allclose(found.elbow[k], elbow, atol=1e-12)
+            np.testing.assert_allclose(found.wrist[k], wrist, atol=1e-12)
+            circle = swivel_circle(variant, q)
+            np.testing.assert_allclose(circle.elbow, elbow, atol=1e-12)
+            np.testing.assert_allclose(circle.points([ik.swivel_angle(variant, q)])[0],
+                                       circle.elbow, atol=1e-9)
+
+
+@pytest.mark.parametrize("stem", ["franka_panda", "rethink_sawyer", "rethink_baxter_left"])
+def test_seven_joint_arms_without_a_spherical_wrist_are_refused_by_both(stem):
+    """Panda, Sawyer and Baxter have link offsets at the shoulder or wrist: their axes 1-3 or
+    5-7 do not meet, and neither the swivel angle nor the circle is defined."""
+    arm = robot(str(ARMS / f"{stem}.yaml"))
+    q = np.full(7, 0.3)
+    assert nearest_point_geometry(arm, q)[3] > 1e-3
+    for function in (ik.swivel_angle, swivel_circle, ik.swivel_points):
+        with pytest.raises(ValueError, match="do not meet|misses"):
+            function(arm, q)
+
+
 # ----- finish ------------------------------------------------------------------------------
 
 
@@ -242,7 +326,21 @@ def test_fk_check_uses_the_robot_chain(name):
     pose = arm.fk(q)
     position, rotation = finish.fk_error(pose, q, *arm.chain.kernel_arguments())
     assert position < 1e-14 and rotation < 1e-14
-    np.testing.assert_allclose(ik.compiled_fk(arm)(q), pose, atol=1e-14)
+    np.testing.assert_allclose(compiled_fk(arm)(q), pose, atol=1e-14)
+
+
+@pytest.mark.parametrize("name", ["puma560", "wam7"])
+def test_fk_error_is_the_compiled_twin_of_pose_deviation(name):
+    """Against a target moved off the pose: the same two numbers, to the last bit or so."""
+    arm = robot(name)
+    rng = np.random.default_rng(6)
+    for q in rng.uniform(-3, 3, (5, arm.n)):
+        target = arm.fk(q + rng.normal(scale=1e-3, size=arm.n))
+        compiled = finish.fk_error(target, q, *arm.chain.kernel_arguments())
+        np.testing.assert_allclose(compiled, pose_deviation(compiled_fk(arm)(q), target),
+                                   rtol=1e-12, atol=1e-16)
+        np.testing.assert_allclose(compiled, ik.pose_errors(arm, q, target), rtol=0,
+                                   atol=1e-14)
 
 
 def test_shift_into_limits_moves_by_whole_turns():

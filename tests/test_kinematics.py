@@ -1,7 +1,10 @@
 """dhkin.kinematics: forward kinematics, link frames, joint axes and locked-joint offsets,
-against independent facts (the WAM standing up, a textbook planar arm, both conventions)."""
+against independent facts (the WAM standing up, a textbook planar arm, both conventions);
+the compiled one-configuration FK against the batched one."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,6 +13,7 @@ import dhkin
 from dhkin import kinematics
 
 SHIPPED = dhkin.shipped_robots()
+ARMS = Path(__file__).resolve().parent / "data" / "arms"
 RNG = np.random.default_rng(3)
 
 
@@ -69,3 +73,18 @@ def test_locked_joint_offsets_finds_table_2_in_the_wam7():
     assert np.all(delta >= -np.pi) and np.all(delta < np.pi)
     phi = np.arctan2(-0.55, 0.045)
     np.testing.assert_allclose(delta[:3], [0.0, phi, -phi], atol=1e-9)
+
+
+@pytest.mark.parametrize("name", SHIPPED + [str(ARMS / "stanford.yaml"),
+                                            str(ARMS / "adept_cobra600.yaml")])
+def test_compiled_fk_matches_the_batched_fk(name):
+    """Revolute and prismatic arms (Stanford, SCARA), both conventions."""
+    robot = dhkin.load_robot(name)
+    variants = [robot] + ([dhkin.modified_from_standard(robot)]
+                          if robot.convention == "standard" else [])
+    for variant in variants:
+        fk = kinematics.compiled_fk(variant)
+        for row in np.random.default_rng(1).uniform(-1, 1, size=(5, robot.n)):
+            np.testing.assert_allclose(fk(row), variant.fk(row), atol=1e-14)
+    with pytest.raises(ValueError, match="joint values"):
+        kinematics.compiled_fk(robot)(np.zeros(robot.n + 1))

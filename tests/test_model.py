@@ -21,7 +21,7 @@ import yaml
 
 import dhkin
 from dhkin.cli import main
-from dhkin.model import dh
+from dhkin.model import dh, robotfile
 from dhkin.model.expr import ExpressionError, parse_expression
 from dhkin.model.files import InputFileError, read_bounded
 
@@ -146,6 +146,8 @@ BAD_DATA = [
     ("tall power", lambda d: _mutate(d, ["joints", 1, "a"], "2**64**64"), 2, "a"),
     ("unicode digit", lambda d: _mutate(d, ["joints", 1, "a"], "\u0663"), 2, "a"),
     ("huge exponent literal", lambda d: _mutate(d, ["joints", 0, "d"], "1e400"), 1, "d"),
+    ("float with a huge exponent", lambda d: _mutate(d, ["joints", 0, "a"], 1e300), 1, "a"),
+    ("float with a tiny exponent", lambda d: _mutate(d, ["joints", 1, "d"], 1e-300), 2, "d"),
     ("long expression", lambda d: _mutate(d, ["joints", 0, "d"], "1+" * 200 + "1"), 1, "d"),
     ("mapping for a number", lambda d: _mutate(d, ["joints", 0, "alpha"], {"x": 1}), 1,
      "alpha"),
@@ -235,6 +237,37 @@ def test_bad_yaml_gives_one_clear_line(label, text, joint, tmp_path, capsys, mon
     _check_error(caught.value, path, joint, None)
     assert _check_cli(path, capsys, monkeypatch, tmp_path) == str(caught.value)
     assert not (tmp_path / "PWNED").exists()
+
+
+def test_the_safety_net_keeps_input_errors_to_one_line(minimal, tmp_path, monkeypatch):
+    """An error of the kind bad input raises, from anywhere in building the table, still ends
+    as one RobotFileError line naming the file (the last safety net)."""
+
+    def overflowing(*args):
+        raise OverflowError("a value of this file\noverflows")
+
+    monkeypatch.setattr(robotfile, "rpy_transform", overflowing)
+    minimal["tool"] = {"xyz": [0, 0, 0.1]}
+    path = _write(tmp_path, minimal)
+    with pytest.raises(dhkin.RobotFileError) as caught:
+        dhkin.load_robot(path)
+    _check_error(caught.value, path, None, None)
+    assert "OverflowError" in str(caught.value)
+
+
+def test_a_programming_error_is_not_a_robot_file_error(minimal, tmp_path, monkeypatch):
+    """A bug (here: a RuntimeError from inside the checks) propagates as it is: only the
+    errors bad input can cause (robotfile.INPUT_ERRORS) are turned into RobotFileError."""
+    path = _write(tmp_path, minimal)
+
+    def broken(*args):
+        raise RuntimeError("a bug in dhkin")
+
+    monkeypatch.setattr(robotfile, "_joint", broken)
+    with pytest.raises(RuntimeError, match="a bug in dhkin"):
+        dhkin.load_robot(path)
+    assert not issubclass(RuntimeError, robotfile.INPUT_ERRORS)
+    assert issubclass(ExpressionError, robotfile.INPUT_ERRORS)
 
 
 def test_typo_suggests_the_field(minimal, tmp_path):

@@ -4,7 +4,9 @@ What is pinned here:
 
 * the generalised inverses: ``J J^+ = I``, the weighted pseudoinverse minimises the weighted
   norm, the damped inverse is bounded by ``1 / (2 lambda)``, the adaptive damping is zero away
-  from singularities;
+  from singularities, and it is ruled by the task's m-th singular value for every shape of
+  task (a 7-joint arm on the 6-row twist, a 6-joint arm on the 3-row position task, a planar
+  2-joint arm on its 2-row position task and on the 6-row twist);
 * null-space motion leaves the tool still. Two statements are tested, on the WAM-7:
   (1) ``J N = 0`` to 1e-12; (2) a finite step of 0.01-0.1 rad along ``N z`` followed by the Newton
   correction of :func:`null_space_step` moves the tool by under 1e-9 m (and 1e-9 per rotation
@@ -22,6 +24,9 @@ What is pinned here:
 
 from __future__ import annotations
 
+import gc
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
@@ -30,8 +35,10 @@ from hypothesis import strategies as st
 import dhkin
 from dhkin import ik
 from dhkin import redundancy as rd
+from dhkin.book import trajectories
 from dhkin.jacobian import jacobian_hessian
 from dhkin.measures import manipulability, manipulability_gradient
+from dhkin.redundancy import iterative
 
 WAM7 = dhkin.load_robot("wam7")
 PUMA = dhkin.load_robot("puma560")
@@ -91,6 +98,61 @@ def test_adaptive_damping_only_near_a_singularity():
     assert smallest > 0.05
     np.testing.assert_allclose(rd.joint_rates(jac, np.ones(6), "adaptive-dls", epsilon=0.05),
                                rd.joint_rates(jac, np.ones(6), "pinv"), atol=1e-12)
+
+
+def m_th_singular_value(jac) -> float:
+    """The task's smallest singular value, from its definition: the m-th of the m singular
+    values of J (m, n), of which the last m - n are zero when n < m."""
+    m, n = jac.shape
+    values = np.zeros(m)
+    values[:min(m, n)] = np.linalg.svd(jac, compute_uv=False)
+    return float(values[-1])
+
+
+PLANAR = dhkin.load_robot("planar2r")
+TASKS = {   # Jacobians of each task: at a regular configuration, then near a singularity
+    "wam7 on the 6-row twist": [WAM7.jacobian(np.array([0.1, 0.6, -0.3, 1.2, 0.4, -0.7, 0.2])),
+                                WAM7.jacobian(np.array([0.0, 0.02, 0.0, 0.03, 0.0, 0.5, 0.0]))],
+    "puma on the 3-row position task": [PUMA.jacobian(np.array([0.3, 0.4, -0.6, 0.5, 0.4, 0.7]))
+                                        [:3], PUMA.jacobian(np.array([0.3, 0.4, 1.57, 0.5, 0.4,
+                                                                      0.7]))[:3]],
+    "planar 2R on its 2-row position task": [PLANAR.jacobian(np.array([0.3, 1.4]))[:2],
+                                             PLANAR.jacobian(np.array([0.3, 0.01]))[:2]],
+    "planar 2R on the 6-row twist": [PLANAR.jacobian(np.array([0.3, 1.4]))],
+}
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_adaptive_damping_follows_the_m_th_singular_value_of_the_task(task):
+    """One rule for the adaptive damping, whatever the shape of J: the damping of the m-th
+    singular value. A rule that assumed a 6-row task (``n >= 6``) would always damp the
+    planar arm on its planar task (and a rule with the rows of J would differ from it there):
+    this test holds joint_rates to the definition for each shape."""
+    for jac in TASKS[task]:
+        twist = np.linspace(0.2, -0.1, jac.shape[0])
+        sigma_m = m_th_singular_value(jac)
+        assert rd.task_sigma_min(np.linalg.svd(jac, compute_uv=False), jac.shape[0]) == sigma_m
+        expected = rd.damped_pinv(jac, float(rd.adaptive_damping(sigma_m, 0.05, 0.1))) @ twist
+        np.testing.assert_allclose(rd.joint_rates(jac, twist, "adaptive-dls", epsilon=0.05,
+                                                  lambda_max=0.1), expected, atol=1e-12)
+    regular = TASKS[task][0]
+    undamped = rd.joint_rates(regular, np.ones(regular.shape[0]), "pinv")
+    adaptive = rd.joint_rates(regular, np.ones(regular.shape[0]), "adaptive-dls", epsilon=0.05)
+    if task == "planar 2R on the 6-row twist":     # it can never move in all six directions
+        assert not np.allclose(adaptive, undamped, atol=1e-6)
+    else:                                          # far from singular: plain least squares
+        np.testing.assert_allclose(adaptive, undamped, atol=1e-12)
+
+
+def test_tracking_reports_the_task_sigma_min():
+    """track's sigma_min and manipulability follow the same rule (zero for n < 6)."""
+    q = np.linspace([0.1, 0.3, 0.2, 1.0, 0.1, 0.4, 0.2], [0.2, 0.4, 0.1, 1.1, 0.0, 0.3, 0.3], 5)
+    run = rd.track(WAM7, WAM7.fk(q), q[0], dt=0.01)
+    np.testing.assert_allclose(run.sigma_min, [m_th_singular_value(WAM7.jacobian(p))
+                                               for p in run.q], rtol=1e-12)
+    planar_path = PLANAR.fk(np.linspace([0.3, 1.4], [0.4, 1.3], 5))
+    planar = rd.track(PLANAR, planar_path, np.array([0.3, 1.4]), dt=0.01)
+    assert np.all(planar.sigma_min == 0.0) and np.all(planar.manipulability == 0.0)
 
 
 def test_unknown_method_or_objective():
@@ -304,6 +366,20 @@ def test_numeric_ik_converges_from_a_nearby_start(method):
             assert position <= 1e-10 and rot <= 1e-10
 
 
+def test_numeric_ik_kinematics_are_cached_per_table_and_go_with_it():
+    """The compiled single-configuration kinematics of numeric_ik, on a prismatic arm too
+    (the Stanford arm: the compiled walk handles sliding joints)."""
+    arm = dhkin.load_robot(str(Path(__file__).resolve().parent / "data" / "arms" /
+                               "stanford.yaml"))
+    q = np.array([0.3, -0.4, 0.5, 0.2, 0.6, -0.1])
+    result = rd.numeric_ik(arm, arm.fk(q), q + 0.05)
+    assert result.converged
+    size = iterative._single_kinematics.cache_size()
+    del arm
+    gc.collect()
+    assert iterative._single_kinematics.cache_size() == size - 1
+
+
 def test_numeric_ik_reports_failure():
     pose = PUMA.fk(np.zeros(6))
     pose[0, 3] += 5.0                                          # out of reach
@@ -352,10 +428,10 @@ def test_swivel_circle_refuses_other_arms_and_a_stretched_elbow():
 def test_damping_sweep_stays_under_the_bound_and_costs_accuracy():
     wam6 = dhkin.load_robot("wam6")
     q = np.array([0.3, -0.3, 0.6, 1.2, np.deg2rad(0.5), 0.5])
-    direction = rd.still_joint_direction(wam6, q, joint=5)
+    direction = trajectories.still_joint_direction(wam6, q, joint=5)
     dt, speed = 0.002, 0.1
     count = int(0.04 / speed / dt) + 1
-    poses = rd.straight_line(wam6.fk(q), direction, 0.02, 0.02, count)
+    poses = trajectories.straight_line(wam6.fk(q), direction, 0.02, 0.02, count)
     q = rd.track(wam6, poses[count // 2::-1], q, dt=dt).q[-1]  # back to the path's start
     sweep = rd.damping_sweep(wam6, poses, q, [0.01, 0.1], dt=dt)
     assert sweep.dampings.tolist() == [0.01, 0.1]

@@ -6,10 +6,13 @@ is read-only), so later processes load them in a fraction of a second.
 
 A frame is a 12-tuple ``(x, y, z, p)`` of its axes and origin (base frame), kept in
 registers. :func:`screw_z` and :func:`screw_x` right-multiply it by ``Rz(theta) Tz(d)`` and
-``Tx(a) Rx(alpha)``: the same two column updates as the numpy walk
-:func:`dhkin.kinematics.chain_walk`. :func:`jacobian_loop` (behind
-:func:`dhkin.jacobian.jacobian_compiled`) and :func:`chain_pose` (the flange pose of one
-configuration, used to check every IK solution) are built from them.
+``Tx(a) Rx(alpha)``: the compiled twins of :func:`dhkin.spatial.frame_screw_z` and
+:func:`dhkin.spatial.frame_screw_x`, the column updates of the numpy walk
+:func:`dhkin.kinematics.chain_walk` (numba needs its own versions on tuples, which stay in
+registers). :func:`jacobian_loop` (behind :func:`dhkin.jacobian.jacobian_compiled`),
+:func:`chain_pose` (the flange pose of one configuration, used to check every IK solution)
+and :func:`flange_pose` (the same as a 4x4 array, behind
+:func:`dhkin.kinematics.compiled_fk`) are built from them.
 
 Most of the time of a plain loop goes to ``sin`` and ``cos`` (libm: about 30 ns a pair on
 this machine, against about 6 ns for the rest of one joint's update), so the loop works in
@@ -26,6 +29,9 @@ import math
 
 import numpy as np
 from numba import njit
+
+__all__ = ["sincos", "screw_z", "screw_x", "frame_of", "point_in", "chain_pose", "flange_pose",
+           "jacobian_loop"]
 
 # fdlibm (k_sin.c, k_cos.c, e_rem_pio2.c) coefficients
 _S1, _S2, _S3 = -1.66666666666666324348e-01, 8.33333333332248946124e-03, -1.98412698298579493134e-04
@@ -123,6 +129,18 @@ def chain_pose(q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, ba
             xy * tool[0, 2] + yy * tool[1, 2] + zy * tool[2, 2],
             xz * tool[0, 2] + yz * tool[1, 2] + zz * tool[2, 2],
             tx, ty, tz)
+
+
+@njit(cache=True)
+def flange_pose(q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, tool,
+                out):  # pragma: no cover - compiled
+    """Fill ``out`` (4, 4) with the flange pose at ``q`` (n,): :func:`chain_pose` as a matrix."""
+    xx, xy, xz, yx, yy, yz, zx, zy, zz, px, py, pz = chain_pose(
+        q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, tool)
+    out[0, 0], out[0, 1], out[0, 2], out[0, 3] = xx, yx, zx, px
+    out[1, 0], out[1, 1], out[1, 2], out[1, 3] = xy, yy, zy, py
+    out[2, 0], out[2, 1], out[2, 2], out[2, 3] = xz, yz, zz, pz
+    out[3, 0], out[3, 1], out[3, 2], out[3, 3] = 0.0, 0.0, 0.0, 1.0
 
 
 @njit(cache=True, nogil=True)

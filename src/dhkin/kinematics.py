@@ -13,20 +13,25 @@ Standard DH (Spong, Siciliano) link transform, joint i::
            [  0,        0,        0,     1]]
 
 Modified DH (Craig): ``A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)``. The numeric
-path walks both as one chain of screws (see :mod:`dhkin.model.dh`).
+path walks both as one chain of screws (see :mod:`dhkin.model.dh`): batched numpy
+(:func:`chain_walk`, the screws of :mod:`dhkin.spatial`), or compiled for one configuration
+at a time (:func:`compiled_fk`, the walk of :func:`dhkin._kernels.chain_pose` that also
+checks every IK solution). This module is the one home of forward kinematics.
 
 Angles are radians, lengths metres.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 import numpy as np
 import sympy as sp
 
+from ._kernels import flange_pose
 from .model.dh import DHTable, NumericChain, link_transform
-from .spatial import pose_error, wrap_to_pi
+from .spatial import frame_screw_x, frame_screw_z, homogeneous, pose_error, wrap_to_pi
+from .tolerances import OFFSETS_EXACT, OFFSETS_STEP
 
 __all__ = [
     "link_transforms_symbolic",
@@ -35,6 +40,7 @@ __all__ = [
     "chain_walk",
     "link_frames",
     "forward_kinematics",
+    "compiled_fk",
     "joint_axes",
     "locked_joint_offsets",
     "reach",
@@ -69,14 +75,6 @@ def forward_kinematics_symbolic(table: DHTable) -> sp.Matrix:
 # ----- batched -----------------------------------------------------------------------------
 
 
-def _screw_x(columns, length, cos_alpha, sin_alpha):
-    """Right-multiply the frame ``(x, y, z, p)`` (each (N, 3)) by ``Tx(a) Rx(alpha)``."""
-    x, y, z, p = columns
-    if length == 0.0 and cos_alpha == 1.0 and sin_alpha == 0.0:
-        return columns
-    return (x, cos_alpha * y + sin_alpha * z, cos_alpha * z - sin_alpha * y, p + length * x)
-
-
 def chain_walk(chain: NumericChain, q: np.ndarray) -> Iterator[tuple[np.ndarray, ...]]:
     """Walk the chain for a flat batch ``q`` of shape (N, n) (rad, or m for prismatic).
 
@@ -88,9 +86,9 @@ def chain_walk(chain: NumericChain, q: np.ndarray) -> Iterator[tuple[np.ndarray,
     count = q.shape[0]
     base = chain.base
     columns = tuple(np.broadcast_to(base[:3, j], (count, 3)) for j in range(4))
-    columns = _screw_x(columns, chain.x_length[0], chain.x_cos[0], chain.x_sin[0])
+    columns = frame_screw_x(columns, chain.x_length[0], chain.x_cos[0], chain.x_sin[0])
     for i in range(chain.n):
-        x, y, z, p = columns
+        _, _, z, p = columns
         sign = chain.direction[i]
         axis, origin = (z if sign > 0 else -z), p
         if chain.prismatic[i]:
@@ -100,15 +98,15 @@ def chain_walk(chain: NumericChain, q: np.ndarray) -> Iterator[tuple[np.ndarray,
             angle = sign * q[:, i] + chain.angle[i]
             c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
             shift = chain.shift[i]
-        columns = (c * x + s * y, c * y - s * x, z, p + shift * z)
+        columns = frame_screw_z(columns, c, s, shift)
         if chain.frame_after_x:
-            columns = _screw_x(columns, chain.x_length[i + 1], chain.x_cos[i + 1],
-                               chain.x_sin[i + 1])
+            columns = frame_screw_x(columns, chain.x_length[i + 1], chain.x_cos[i + 1],
+                                    chain.x_sin[i + 1])
             frame = columns
         else:
             frame = columns
-            columns = _screw_x(columns, chain.x_length[i + 1], chain.x_cos[i + 1],
-                               chain.x_sin[i + 1])
+            columns = frame_screw_x(columns, chain.x_length[i + 1], chain.x_cos[i + 1],
+                                    chain.x_sin[i + 1])
         rotation = np.stack(np.broadcast_arrays(*frame[:3]), axis=-1)
         yield axis, origin, rotation, np.broadcast_to(frame[3], (count, 3))
 
@@ -118,20 +116,12 @@ def _flatten(table: DHTable, q) -> tuple[np.ndarray, tuple[int, ...]]:
     return q.reshape(-1, table.n), q.shape[:-1]
 
 
-def _homogeneous(rotation: np.ndarray, position: np.ndarray) -> np.ndarray:
-    out = np.zeros(rotation.shape[:-2] + (4, 4))
-    out[..., :3, :3] = rotation
-    out[..., :3, 3] = position
-    out[..., 3, 3] = 1.0
-    return out
-
-
 def link_frames(table: DHTable, q) -> np.ndarray:
     """Poses of frames 0..n for joint values ``q`` (..., n), radians; shape (..., n+1, 4, 4)."""
     flat, lead = _flatten(table, q)
     frames = [np.broadcast_to(table.chain.base, (flat.shape[0], 4, 4))]
     for _, _, rotation, position in chain_walk(table.chain, flat):
-        frames.append(_homogeneous(rotation, position))
+        frames.append(homogeneous(rotation, position))
     return np.stack(frames, axis=1).reshape(lead + (table.n + 1, 4, 4))
 
 
@@ -145,8 +135,36 @@ def forward_kinematics(table: DHTable, q) -> np.ndarray:
     """
     flat, lead = _flatten(table, q)
     *_, (_, _, rotation, position) = chain_walk(table.chain, flat)
-    pose = _homogeneous(rotation, position) @ table.chain.tool
+    pose = homogeneous(rotation, position) @ table.chain.tool
     return pose.reshape(lead + (4, 4))
+
+
+def compiled_fk(table: DHTable) -> Callable[[np.ndarray], np.ndarray]:
+    """A compiled flange-pose function ``q (n,) -> T (4, 4)`` (rad, or m for prismatic
+    joints; metres).
+
+    The compiled chain walk that checks every IK solution (:func:`dhkin._kernels.chain_pose`);
+    for one configuration at a time it is much faster than :func:`forward_kinematics` (which
+    is batched numpy), and equal to it to rounding.
+
+    >>> from dhkin import load_robot
+    >>> ur5 = load_robot("ur5")
+    >>> q = np.array([0.1, -0.4, 0.9, 0.2, -0.3, 0.5])
+    >>> bool(np.allclose(compiled_fk(ur5)(q), forward_kinematics(ur5, q), atol=1e-12))
+    True
+    """
+    arguments = table.chain.kernel_arguments()
+    n = table.n
+
+    def fk(q) -> np.ndarray:
+        q = np.ascontiguousarray(q, dtype=float)
+        if q.shape != (n,):
+            raise ValueError(f"expected {n} joint values, got shape {q.shape}")
+        out = np.empty((4, 4))
+        flange_pose(q, *arguments, out)
+        return out
+
+    return fk
 
 
 def joint_axes(table: DHTable, q) -> tuple[np.ndarray, np.ndarray]:
@@ -166,6 +184,11 @@ def joint_axes(table: DHTable, q) -> tuple[np.ndarray, np.ndarray]:
     shape = lead + (table.n, 3)
     return (np.stack(directions, axis=1).reshape(shape),
             np.stack(points, axis=1).reshape(shape))
+
+
+#: The forward-difference step (rad) of the Gauss-Newton Jacobian in
+#: :func:`locked_joint_offsets`.
+_DIFFERENCE_STEP = 1e-7
 
 
 def locked_joint_offsets(full: DHTable, reduced: DHTable, joint: int, value: float = 0.0,
@@ -201,18 +224,18 @@ def locked_joint_offsets(full: DHTable, reduced: DHTable, joint: int, value: flo
             jac = np.empty((r.size, reduced.n))
             for i in range(reduced.n):
                 step = np.zeros(reduced.n)
-                step[i] = 1e-7
-                jac[:, i] = (residuals(delta + step, qs) - r) / 1e-7
+                step[i] = _DIFFERENCE_STEP
+                jac[:, i] = (residuals(delta + step, qs) - r) / _DIFFERENCE_STEP
             update = np.linalg.lstsq(jac, -r, rcond=None)[0]
             delta = delta + update
-            if np.linalg.norm(update) < 1e-13:
+            if np.linalg.norm(update) < OFFSETS_STEP:
                 break
         delta = wrap_to_pi(delta)
         check = rng.uniform(-np.pi, np.pi, (samples, reduced.n))
         error = float(np.max(np.abs(residuals(delta, check))))
         if error < best[1]:
             best = (delta, error)
-        if error < 1e-12:
+        if error < OFFSETS_EXACT:
             break
     return best
 

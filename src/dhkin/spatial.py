@@ -1,11 +1,29 @@
-"""Rigid-body maths on arrays: rotation logarithm, pose error, angle wrapping, lines, twists.
+"""Rigid-body maths on arrays: transforms, rotation logarithm, pose errors, angle wrapping,
+lines, twists.
 
 Plain numpy on plain arrays (no robot): each formula has its one home here and is used by
-kinematics, IK, redundancy resolution, singularity analysis and figures alike.
+the DH model, kinematics, IK, redundancy resolution, singularity analysis and figures alike.
+
+* transforms: the two screws of a DH chain, ``Z(theta, d) = Rz(theta) Tz(d)``
+  (:func:`screw_z`) and ``X(a, alpha) = Tx(a) Rx(alpha)`` (:func:`screw_x`), as 4x4
+  matrices and as updates of a batch of frames (:func:`frame_screw_z`,
+  :func:`frame_screw_x`); :func:`homogeneous`, :func:`rigid_inverse`,
+  :func:`point_in_frame`;
+* errors: :func:`pose_error` (the twist from one pose to another) and
+  :func:`pose_deviation` (the largest coordinate and rotation-entry differences, the check
+  of every IK solution), both from :func:`rotation_vector` and plain differences;
+* :func:`wrap_to_pi`, :func:`nearest_point_to_lines`, :func:`shift_reference_point`,
+  :func:`sign_normalised`.
+
+The compiled kernels keep twins of a few of these for their inner loops (numba cannot call
+numpy code that allocates per step): :mod:`dhkin._kernels` (the frame screws on 12-tuples)
+and :mod:`dhkin.ik` (``wrap_angle``, ``fk_error``, the tuple algebra of
+:mod:`dhkin.ik.vectors`); each twin says whose twin it is and is tested against it.
 
 Conventions: rotations are (..., 3, 3) arrays, poses (..., 4, 4) homogeneous transforms in
 metres, angles in radians, twists ``[v; omega]`` with the linear part first (as the rows of
-the geometric Jacobian).
+the geometric Jacobian). A frame as columns is the tuple ``(x, y, z, p)`` of its axes and
+origin, each (..., 3), in the base frame.
 """
 
 from __future__ import annotations
@@ -14,14 +32,117 @@ import math
 
 import numpy as np
 
+from .tolerances import ZERO
+
 __all__ = [
+    "screw_z",
+    "screw_x",
+    "frame_screw_z",
+    "frame_screw_x",
+    "homogeneous",
+    "rigid_inverse",
+    "point_in_frame",
     "rotation_vector",
     "pose_error",
+    "pose_deviation",
     "wrap_to_pi",
     "nearest_point_to_lines",
     "shift_reference_point",
     "sign_normalised",
 ]
+
+
+# ----- transforms -------------------------------------------------------------------------
+
+
+def screw_z(angle: float, shift: float = 0.0) -> np.ndarray:
+    """``Rz(angle) Tz(shift)`` (4x4): a turn by ``angle`` (rad) about z and a shift of
+    ``shift`` (m) along it.
+
+    >>> screw_z(np.pi / 2, 0.1).round(12).tolist()[1]
+    [1.0, 0.0, 0.0, 0.0]
+    """
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, shift],
+                     [0.0, 0.0, 0.0, 1.0]])
+
+
+def screw_x(length: float, cos_alpha: float, sin_alpha: float) -> np.ndarray:
+    """``Tx(length) Rx(alpha)`` (4x4) from ``length`` (m) and the cosine and sine of
+    ``alpha`` (``Tx`` and ``Rx`` commute).
+
+    >>> screw_x(0.5, 0.0, 1.0).tolist()[2]
+    [0.0, 1.0, 0.0, 0.0]
+    """
+    return np.array([[1.0, 0.0, 0.0, length], [0.0, cos_alpha, -sin_alpha, 0.0],
+                     [0.0, sin_alpha, cos_alpha, 0.0], [0.0, 0.0, 0.0, 1.0]])
+
+
+def frame_screw_z(frame: tuple, cos_theta, sin_theta, shift) -> tuple:
+    """The frame ``(x, y, z, p)`` (each (..., 3)) right-multiplied by ``Rz(theta) Tz(shift)``.
+
+    ``cos_theta`` and ``sin_theta`` are scalars or (..., 1); ``shift`` (m) a scalar or
+    (..., 1). The compiled twin is :func:`dhkin._kernels.screw_z`.
+    """
+    x, y, z, p = frame
+    return (cos_theta * x + sin_theta * y, cos_theta * y - sin_theta * x, z, p + shift * z)
+
+
+def frame_screw_x(frame: tuple, length: float, cos_alpha: float, sin_alpha: float) -> tuple:
+    """The frame ``(x, y, z, p)`` (each (..., 3)) right-multiplied by ``Tx(length) Rx(alpha)``
+    (the frame itself when that is the identity). The compiled twin is
+    :func:`dhkin._kernels.screw_x`.
+
+    >>> frame = tuple(np.eye(4)[:3, k] for k in range(4))
+    >>> [v.tolist() for v in frame_screw_x(frame, 1.0, 0.0, 1.0)]
+    [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]]
+    """
+    x, y, z, p = frame
+    if length == 0.0 and cos_alpha == 1.0 and sin_alpha == 0.0:
+        return frame
+    return (x, cos_alpha * y + sin_alpha * z, cos_alpha * z - sin_alpha * y, p + length * x)
+
+
+def homogeneous(rotation, position) -> np.ndarray:
+    """Poses (..., 4, 4) from rotations (..., 3, 3) and positions (..., 3) (m).
+
+    >>> homogeneous(np.eye(3), [1.0, 2.0, 3.0])[:3, 3].tolist()
+    [1.0, 2.0, 3.0]
+    """
+    rotation, position = np.asarray(rotation, dtype=float), np.asarray(position, dtype=float)
+    out = np.zeros(rotation.shape[:-2] + (4, 4))
+    out[..., :3, :3] = rotation
+    out[..., :3, 3] = position
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def rigid_inverse(transform) -> np.ndarray:
+    """The inverse ``[R^T, -R^T p; 0, 1]`` of one rigid transform (4x4).
+
+    >>> pose = screw_z(0.3, 0.2) @ screw_x(0.5, 0.0, 1.0)
+    >>> bool(np.allclose(rigid_inverse(pose) @ pose, np.eye(4), atol=1e-15))
+    True
+    """
+    transform = np.asarray(transform, dtype=float)
+    out = np.eye(4)
+    out[:3, :3] = transform[:3, :3].T
+    out[:3, 3] = -transform[:3, :3].T @ transform[:3, 3]
+    return out
+
+
+def point_in_frame(frame, point) -> np.ndarray:
+    """Coordinates (3,) in the frame ``frame`` (4x4) of the point ``point`` (3,), both in one
+    outer frame: ``R^T (point - p)``.
+
+    >>> point_in_frame(screw_z(np.pi / 2, 1.0), [1.0, 0.0, 1.0]).round(12).tolist()
+    [0.0, -1.0, 0.0]
+    """
+    frame = np.asarray(frame, dtype=float)
+    return frame[:3, :3].T @ (np.asarray(point, dtype=float) - frame[:3, 3])
+
+
+# ----- rotations and pose errors -----------------------------------------------------------
 
 
 def rotation_vector(rotation) -> np.ndarray:
@@ -46,7 +167,7 @@ def rotation_vector(rotation) -> np.ndarray:
     cos = np.clip(0.5 * (np.trace(r, axis1=-2, axis2=-1) - 1.0), -1.0, 1.0)
     theta = np.arctan2(sin, cos)
     with np.errstate(invalid="ignore", divide="ignore"):
-        scale = np.where(sin > 1e-12, theta / np.where(sin > 0, sin, 1.0), 1.0)
+        scale = np.where(sin > ZERO, theta / np.where(sin > 0, sin, 1.0), 1.0)
     out = skew * scale[..., None]
     near_pi = cos < -0.99
     if np.any(near_pi):
@@ -68,7 +189,7 @@ def _rotation_vector_one(r: np.ndarray) -> np.ndarray:
     cos = min(1.0, max(-1.0, 0.5 * (r[0, 0] + r[1, 1] + r[2, 2] - 1.0)))
     theta = math.atan2(sin, cos)
     if cos >= -0.99:
-        scale = theta / sin if sin > 1e-12 else 1.0
+        scale = theta / sin if sin > ZERO else 1.0
         return np.array([x * scale, y * scale, z * scale])
     return rotation_vector(r[None])[0]
 
@@ -92,6 +213,28 @@ def pose_error(current, target) -> np.ndarray:
     position = target[..., :3, 3] - current[..., :3, 3]
     position, orientation = np.broadcast_arrays(position, rotation_vector(rotation))
     return np.concatenate([position, orientation], axis=-1)
+
+
+def pose_deviation(current, target) -> tuple[np.ndarray, np.ndarray]:
+    """How far the poses ``current`` are from ``target`` (both (..., 4, 4), broadcast):
+    ``(position, rotation)``, each of shape (...).
+
+    ``position`` is the largest coordinate difference of the origins (m), ``rotation`` the
+    largest difference of the rotation-matrix entries (dimensionless). The closed-form IK
+    accepts a solution when both are within :data:`dhkin.tolerances.IK_POSE` (its compiled
+    twin is :func:`dhkin.ik.finish.fk_error`), and :func:`dhkin.redundancy.numeric_ik` stops
+    on them.
+
+    >>> shifted = np.eye(4); shifted[1, 3] = -0.25
+    >>> [float(v) for v in pose_deviation(shifted, np.eye(4))]
+    [0.25, 0.0]
+    """
+    diff = np.asarray(current, dtype=float) - np.asarray(target, dtype=float)
+    return (np.abs(diff[..., :3, 3]).max(axis=-1),
+            np.abs(diff[..., :3, :3]).max(axis=(-1, -2)))
+
+
+# ----- angles, lines, twists --------------------------------------------------------------
 
 
 def wrap_to_pi(angle):
@@ -124,7 +267,8 @@ def nearest_point_to_lines(points, directions) -> tuple[np.ndarray, float]:
     directions = directions / np.linalg.norm(directions, axis=-1, keepdims=True)
     projectors = np.eye(3) - directions[:, :, None] * directions[:, None, :]
     system = projectors.sum(axis=0)
-    if np.linalg.cond(system) > 1e12:
+    sigma = np.linalg.svd(system, compute_uv=False)
+    if not sigma[-1] > ZERO * sigma[0]:     # condition number over 1 / ZERO
         raise ValueError("the lines are parallel: no single nearest point")
     point = np.linalg.solve(system, np.einsum("kij,kj->i", projectors, points))
     miss = np.linalg.norm(np.einsum("kij,kj->ki", projectors, point - points), axis=-1)

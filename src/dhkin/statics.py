@@ -19,8 +19,11 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["joint_torques", "force_ellipsoid"]
+from .tolerances import FORCE_SINGULAR
 
+__all__ = ["ROWS", "joint_torques", "force_ellipsoid"]
+
+#: The rows of J for each ``part`` of :func:`force_ellipsoid`.
 ROWS = {"linear": slice(0, 3), "angular": slice(3, 6), "full": slice(0, 6)}
 
 
@@ -46,7 +49,8 @@ def force_ellipsoid(jacobian, part: str = "linear") -> tuple[np.ndarray, np.ndar
     ``(radii, directions)``: radii ``(..., k)`` with ``k`` = 3 (or 6 for ``"full"``),
     *smallest first* (the reciprocal of the singular values of ``J_part``, largest singular
     value first, so that axis ``i`` is the velocity ellipsoid's axis ``i``), ``inf`` where
-    a singular value is zero (below ``1e-12``) or missing (fewer joints than rows);
+    a singular value is zero (below :data:`dhkin.tolerances.FORCE_SINGULAR`) or missing
+    (fewer joints than rows);
     directions ``(..., k, k)`` with unit axis ``i`` in column ``i`` (the left singular
     vectors, the same as the velocity ellipsoid's).
 
@@ -61,5 +65,6 @@ def force_ellipsoid(jacobian, part: str = "linear") -> tuple[np.ndarray, np.ndar
     full = np.zeros(sigma.shape[:-1] + (rows,))
     full[..., : sigma.shape[-1]] = sigma[..., :rows]
     with np.errstate(divide="ignore"):
-        radii = np.where(full > 1e-12, 1.0 / np.where(full > 1e-12, full, 1.0), np.inf)
+        radii = np.where(full > FORCE_SINGULAR, 1.0 / np.where(full > FORCE_SINGULAR, full, 1.0),
+                         np.inf)
     return radii, u

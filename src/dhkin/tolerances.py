@@ -57,3 +57,95 @@ def length_tolerance(relative: float, scale: float) -> float:
     2e-09
     """
     return relative * scale
+
+
+# --- model and kinematics (dhkin.model, dhkin.spatial, dhkin.kinematics, dhkin.statics) ----
+
+__all__ += ["OFFSETS_STEP", "OFFSETS_EXACT", "FORCE_SINGULAR"]
+
+#: :func:`dhkin.kinematics.locked_joint_offsets`: the Gauss-Newton iteration for the joint
+#: offsets stops when its step (rad) is below this.
+OFFSETS_STEP = 1e-13
+
+#: :func:`dhkin.kinematics.locked_joint_offsets`: the reduction is exact, and the search
+#: stops, when the pose error left over on fresh configurations (m and rad) is below this.
+OFFSETS_EXACT = 1e-12
+
+#: :func:`dhkin.statics.force_ellipsoid`: a singular value of ``J_part`` (units of J: m/rad
+#: for the linear rows of a revolute arm, 1 for the angular rows) below this is zero, and the
+#: force ellipsoid is infinitely long along its direction.
+FORCE_SINGULAR = 1e-12
+
+
+# --- closed-form inverse kinematics (dhkin.ik) ----------------------------------------------
+#
+# The compiled kernels of dhkin.ik read these as compile-time constants. numba's on-disk cache
+# (``cache=True``) does not notice a change made here: after changing one, delete the
+# ``__pycache__`` folders of ``dhkin/ik`` (or set ``NUMBA_DISABLE_JIT=1`` to check).
+
+__all__ += ["IK_POSE", "IK_SAME", "IK_SINGULAR", "IK_FREE", "IK_CLIP", "IK_RIGID",
+            "IK_ORTHONORMAL", "IK_MEET", "IK_LENGTH", "IK_ALONG", "IK_BRANCH", "IK_ROUNDING"]
+
+#: Every returned solution reproduces its target to this: each coordinate of the position
+#: (m, absolute) and each entry of the rotation matrix (dimensionless).
+IK_POSE = 1e-9
+
+#: Two solutions are the same when every joint differs by less than this (rad, modulo 2 pi).
+IK_SAME = 1e-9
+
+#: A step of a solve is called singular (the target is flagged) when it is closer than this
+#: to degenerate: two roots within this (rad) of merging, or a coefficient vector within this
+#: (relative to the size of the coefficients) of zero.
+IK_SINGULAR = 1e-7
+
+#: A coefficient vector below this (relative to the size of the coefficients) is zero: the
+#: angle it would fix is free (a one-parameter family of solutions).
+IK_FREE = 1e-12
+
+#: How far (relative to the size of the coefficients) ``|c|`` may exceed ``|(a, b)|`` in
+#: ``a cos x + b sin x = c`` by rounding and still count as a double root.
+IK_CLIP = 1e-11
+
+#: The rounding of the coefficient ``c`` of ``a cos x + b sin x = c`` (relative to the size
+#: of the coefficients): when ``g^2 = a^2 + b^2 - c^2`` is found by that difference, two roots
+#: with ``g^2`` below ``2 |(a, b)|`` times this are indistinguishable from a double root. It
+#: matters where ``|(a, b)|`` is small against the size (a short lever: an elbow nearly
+#: straight), where the relative test of :data:`IK_SINGULAR` is below the rounding.
+IK_ROUNDING = 1e-14
+
+#: A target pose whose rotation part is further than this from orthonormal (largest entry of
+#: ``R^T R - I``, dimensionless) is refused.
+IK_RIGID = 1e-6
+
+#: A target pose whose rotation part is further than this from orthonormal (but within
+#: :data:`IK_RIGID`) is replaced by the nearest rotation, so that solutions reproduce it.
+IK_ORTHONORMAL = 1e-13
+
+#: Two joint axes meet when they pass within this, relative to the arm's length scale
+#: (:func:`length_tolerance`), of each other.
+IK_MEET = 1e-10
+
+#: A length of the arm's geometry (a link between parallel axes, the distance of a point from
+#: an axis) below this, relative to the arm's length scale, is zero.
+IK_LENGTH = 1e-9
+
+#: Two unit vectors are taken to be along one another, and a reference direction built
+#: from their cross product falls back to another one, when the squared norm of that cross
+#: product (dimensionless, the squared sine of their angle) is below this.
+IK_ALONG = 1e-12
+
+#: A configuration lies on a branch of its own self-motion when a solution of the swivel
+#: solve is within this (rad, every joint, modulo 2 pi) of it.
+IK_BRANCH = 1e-6
+
+
+# --- redundancy resolution and numeric inverse kinematics (dhkin.redundancy) ----------------
+
+__all__ += ["PINV_RCOND", "NUMERIC_IK"]
+
+#: The pseudoinverse treats the singular values below this times the largest as zero.
+PINV_RCOND = 1e-12
+
+#: :func:`dhkin.redundancy.numeric_ik` has converged when every coordinate of the position
+#: is within this (m) and every rotation-matrix entry within this of the target.
+NUMERIC_IK = 1e-10

@@ -7,7 +7,7 @@ build the chapters' computed prose, figures and tables. Nothing in the rest of `
 imports this subpackage.
 """
 
-_SUBMODULES = ("paper", "tables", "report")
+_SUBMODULES = ("paper", "tables", "report", "trajectories")
 
 
 def __getattr__(name: str):

@@ -50,11 +50,14 @@ The package, in the order of a solve:
   and the three-axis rotation problem) and :mod:`~dhkin.ik.vectors` (tuple algebra);
 * :mod:`~dhkin.ik.finish`: full vectors, wrapping, limits, the forward-kinematics check,
   duplicates; :mod:`~dhkin.ik.flags` and :mod:`~dhkin.ik.results`: what is reported;
-* :mod:`~dhkin.ik.api`: :func:`solve`, :func:`solve_batch`, :class:`ClosedFormIK`,
-  :func:`swivel_angle`, :func:`self_motion`.
+* :mod:`~dhkin.ik.api`: :func:`solve`, :func:`solve_batch`, :class:`ClosedFormIK`, which
+  arms are covered and how (:func:`closed_forms`), the check :func:`pose_errors`;
+* :mod:`~dhkin.ik.selfmotion`: the swivel geometry of a 7-joint arm
+  (:func:`swivel_points`), :func:`swivel_angle`, :func:`self_motion`.
 
 Every returned solution is checked by forward kinematics: position within ``1e-9`` m and
-every rotation-matrix entry within ``1e-9``. At a singular target (a one-parameter family
+every rotation-matrix entry within ``1e-9`` (:data:`dhkin.tolerances.IK_POSE`; all the
+tolerances of the IK are in :mod:`dhkin.tolerances`). At a singular target (a one-parameter family
 of solutions, such as ``q5 = 0`` on a spherical wrist, or merging branches, such as an arm
 stretched straight) the family is represented by one member per branch (the free angle is
 set to 0) and ``singular`` is True.
@@ -80,23 +83,19 @@ Springer 2009, section 2.12.
 """
 
 from .api import (
+    LOCK_PROBE,
+    ClosedForm,
     ClosedFormIK,
     closed_form_ik,
-    compiled_fk,
+    closed_forms,
     pose_errors,
-    self_motion,
     solve,
     solve_batch,
-    swivel_angle,
 )
-
-# MAX_SOLUTIONS and RIGID_TOLERANCE: public constants, not in __all__ (as before)
-from .finish import MAX_SOLUTIONS as MAX_SOLUTIONS
-from .finish import POSE_TOLERANCE
+from .finish import MAX_SOLUTIONS
 from .results import IKBatch, IKResult
+from .selfmotion import SwivelPoints, self_motion, swivel_angle, swivel_points
 from .structure import chain_constants
-from .targets import RIGID_TOLERANCE as RIGID_TOLERANCE
-from .trig import SINGULAR_TOLERANCE
 
 __all__ = [
     "IKResult",
@@ -105,11 +104,14 @@ __all__ = [
     "solve",
     "solve_batch",
     "swivel_angle",
+    "swivel_points",
+    "SwivelPoints",
     "self_motion",
     "closed_form_ik",
+    "closed_forms",
+    "ClosedForm",
+    "LOCK_PROBE",
     "chain_constants",
-    "compiled_fk",
     "pose_errors",
-    "POSE_TOLERANCE",
-    "SINGULAR_TOLERANCE",
+    "MAX_SOLUTIONS",
 ]

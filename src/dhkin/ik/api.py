@@ -1,6 +1,6 @@
 """The closed-form IK as users call it: :func:`solve`, :func:`solve_batch`, the solver object
-:class:`ClosedFormIK`, and the self-motion of 7-joint arms (:func:`swivel_angle`,
-:func:`self_motion`).
+:class:`ClosedFormIK` (cached per robot by :func:`closed_form_ik`), the ways an arm is
+covered (:func:`closed_forms`) and the check of a solution (:func:`pose_errors`).
 
 Conventions: ``q`` in radians, target poses 4x4 in metres in the world frame (exactly what
 :meth:`dhkin.Robot.fk` returns, base and tool included), locks
@@ -13,25 +13,25 @@ kernel entry (``solve_poses`` of :mod:`dhkin.ik.spherical`, :mod:`~dhkin.ik.para
 from __future__ import annotations
 
 import weakref
-from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..kinematics import joint_axes
+from ..model.cache import per_table
 from ..robot import Robot
-from ..spatial import wrap_to_pi
-from .finish import MAX_SOLUTIONS, flange_pose
+from ..spatial import pose_deviation
+from ..tolerances import RELATIVE_RANK
+from .finish import MAX_SOLUTIONS
 from .flags import COUNT, is_singular
 from .parallel import solve_poses as solve_three_parallel
 from .results import IKBatch, IKResult, notes
 from .spherical import solve_poses as solve_spherical_wrist
-from .structure import SphericalWrist, Swivel, ThreeParallel, chain_constants, detect, free_chain
+from .structure import SphericalWrist, Swivel, ThreeParallel, detect, free_chain
 from .swivel import solve_poses as solve_swivel
-from .swivel import swivel_angles
 from .targets import check_lock, check_poses
 
-__all__ = ["ClosedFormIK", "closed_form_ik", "solve", "solve_batch", "swivel_angle",
-           "self_motion", "pose_errors", "compiled_fk"]
+__all__ = ["ClosedFormIK", "closed_form_ik", "solve", "solve_batch", "ClosedForm",
+           "closed_forms", "LOCK_PROBE", "pose_errors"]
 
 #: The kernel entry of each structure.
 _KERNELS = {SphericalWrist: solve_spherical_wrist, ThreeParallel: solve_three_parallel,
@@ -55,15 +55,18 @@ class ClosedFormIK:
     swivel : bool
         Solve a 7R arm by the swivel angle (the arm needs a spherical shoulder and wrist).
 
-    Attributes: ``robot``, ``lock`` (the checked dict), ``swivel``, ``chain`` (the
-    :class:`~dhkin.ik.structure.FreeChain` with the locked joints merged), ``structure``
-    (its :class:`~dhkin.ik.structure.SphericalWrist`, ``ThreeParallel`` or ``Swivel``
-    constants), ``method`` (``structure.method``), ``joint_numbers`` (1-based numbers of
-    the free joints) and ``names`` (the robot's joint names).
+    Attributes: ``robot`` (the robot, held weakly so that a cached solver does not keep its
+    arm alive: None once the robot is garbage-collected; solving needs only what the
+    solver copied), ``arm`` (the robot's name), ``lock`` (the checked dict), ``swivel``,
+    ``chain`` (the :class:`~dhkin.ik.structure.FreeChain` with the locked joints merged),
+    ``structure`` (its :class:`~dhkin.ik.structure.SphericalWrist`, ``ThreeParallel`` or
+    ``Swivel`` constants), ``method`` (``structure.method``), ``joint_numbers`` (1-based
+    numbers of the free joints) and ``names`` (the robot's joint names).
     """
 
     def __init__(self, robot: Robot, lock: dict | None = None, swivel: bool = False):
-        self.robot = robot
+        self._robot = weakref.ref(robot)
+        self.arm = robot.name
         self.lock = check_lock(lock, robot.n, robot.name)
         self.chain = free_chain(robot, self.lock)
         self.swivel = bool(swivel)
@@ -102,6 +105,11 @@ class ClosedFormIK:
                            + (self.chain.joints, joints))
         self._check = robot.chain.kernel_arguments()
 
+    @property
+    def robot(self) -> Robot | None:
+        """The robot this solver was built for (None once it is garbage-collected)."""
+        return self._robot()
+
     def solve_batch(self, poses, swivel=None, within_limits: bool = False) -> IKBatch:
         """Solve N poses at once: ``poses`` (N, 4, 4) -> :class:`IKBatch`.
 
@@ -132,19 +140,19 @@ class ClosedFormIK:
         """The swivel angles (N,) for the swivel method, or None; ValueError when misused."""
         if self.swivel:
             if swivel is None:
-                raise ValueError(f"{self.robot.name}: give the swivel angle (rad)")
+                raise ValueError(f"{self.arm}: give the swivel angle (rad)")
             psi = np.array(np.broadcast_to(np.asarray(swivel, dtype=float), (count,)))
             if not np.all(np.isfinite(psi)):
                 raise ValueError("swivel angle must be finite (rad)")
             return psi
         if swivel is not None:
             raise ValueError(f"swivel applies to 7-joint arms solved by the swivel angle; "
-                             f"{self.robot.name} is solved by the {self.method} method")
+                             f"{self.arm} is solved by the {self.method} method")
         return None
 
     def _arrays(self, poses, swivel, within_limits):
         """Run the kernel: solutions (N, 8, n), info (N, 8, 3), violations, state (N, 5)."""
-        count, n = poses.shape[0], self.robot.n
+        count, n = poses.shape[0], len(self.names)
         psi = self._swivels(count, swivel)
         out_q = np.empty((count, MAX_SOLUTIONS, n))
         out_info = np.empty((count, MAX_SOLUTIONS, 3))
@@ -156,23 +164,21 @@ class ClosedFormIK:
         return out_q, out_info, out_viol, state
 
 
-_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+@per_table(maxsize=64)
+def _solver(robot: Robot, lock: tuple, swivel: bool) -> ClosedFormIK:
+    """The :class:`ClosedFormIK` of ``robot`` for a checked lock as sorted ``(joint, value)``
+    pairs, cached by :func:`dhkin.model.cache.per_table`."""
+    return ClosedFormIK(robot, dict(lock), swivel)
 
 
 def closed_form_ik(robot: Robot, lock: dict | None = None, swivel: bool = False) -> ClosedFormIK:
     """A cached :class:`ClosedFormIK` for ``robot`` (and ``lock``/``swivel``).
 
-    The lock is checked here (once per call); the cache key is the checked lock.
+    The lock is checked here (once per call); the cache key is the table and the checked
+    lock. An arm that is not covered raises ValueError on every call (nothing is cached).
     """
     checked = check_lock(lock, robot.n, robot.name)
-    key = (tuple(sorted(checked.items())), bool(swivel))
-    per_robot = _CACHE.setdefault(robot, {})
-    solver = per_robot.get(key)
-    if solver is None:
-        if len(per_robot) > 64:
-            per_robot.clear()
-        solver = per_robot[key] = ClosedFormIK(robot, checked, swivel)
-    return solver
+    return _solver(robot, tuple(sorted(checked.items())), bool(swivel))
 
 
 def solve(robot: Robot, pose, lock: dict | None = None, swivel: float | None = None,
@@ -210,100 +216,92 @@ def solve_batch(robot: Robot, poses, lock: dict | None = None, swivel=None,
     return solver.solve_batch(poses, swivel, within_limits)
 
 
-# ----- the self-motion of a 7-joint arm ----------------------------------------------------
+# ----- which arms are covered, and how -------------------------------------------------------
+
+#: The value (rad) at which :func:`closed_forms` holds a joint to find out whether locking it
+#: leaves a covered arm: a generic angle, since special ones (0, pi/2) can line two axes up.
+LOCK_PROBE = 0.4
 
 
-def swivel_angle(robot: Robot, q) -> np.ndarray:
-    """Swivel angle ``psi`` (rad) of a 7-joint arm at joint values ``q`` (..., 7), shape (...).
+@dataclass(frozen=True)
+class ClosedForm:
+    """One way the closed form solves an arm: its ``method`` (``"spherical-wrist"``,
+    ``"three-parallel"`` or ``"swivel"``), the 1-based joint ``lock_joint`` held fixed (or
+    None) and whether the self-motion is fixed by the ``swivel`` angle."""
 
-    ``S`` is the shoulder centre (axes 1-3 meet), ``W`` the wrist centre (axes 5-7 meet) and
-    ``E`` the point of the elbow axis (axis 4) nearest ``S``. ``psi`` is the angle, about the
-    unit vector ``u`` from S to W, from the reference direction ``r`` (the component of axis
-    1 perpendicular to ``u``; the x axis of frame 0 when SW is along axis 1:
-    :func:`dhkin.ik.swivel.swivel_reference`) to the component of ``E - S`` perpendicular to
-    ``u``: ``psi = atan2(u . (r x e), r . e)``. ``psi = 0`` puts the elbow in the plane of
-    axis 1 and SW, on the side axis 1 points to.
+    method: str
+    lock_joint: int | None = None
+    swivel: bool = False
 
-    The arm's self-motion at a fixed flange pose is exactly a change of ``psi``:
-    ``solve(robot, robot.fk(q), swivel=swivel_angle(robot, q))`` contains ``q``.
+    @property
+    def lock(self) -> dict[int, float] | None:
+        """The lock ``{lock_joint: LOCK_PROBE}`` the form was found with, or None."""
+        return None if self.lock_joint is None else {self.lock_joint: LOCK_PROBE}
+
+    @property
+    def label(self) -> str:
+        """``""``, ``"lock q3"`` or ``"swivel"``: how the form reads after the arm's name."""
+        if self.lock_joint is not None:
+            return f"lock q{self.lock_joint}"
+        return "swivel" if self.swivel else ""
+
+
+def _full_rank(robot: Robot, joint: int | None) -> bool:
+    """Whether the free joints (all but ``joint``) move the flange in all six directions at
+    a generic configuration (rank 6, :data:`dhkin.tolerances.RELATIVE_RANK`)."""
+    q = LOCK_PROBE * np.arange(1.0, robot.n + 1.0)
+    jac = robot.jacobian(q)
+    if joint is not None:
+        jac = np.delete(jac, joint - 1, axis=1)
+    sigma = np.linalg.svd(jac, compute_uv=False)
+    return int(np.sum(sigma > RELATIVE_RANK * sigma[0])) == 6
+
+
+def closed_forms(robot: Robot) -> tuple[ClosedForm, ...]:
+    """Every way the closed form covers ``robot``, found by the structure detection.
+
+    A 6-joint arm: itself, if one structure fits. A 7-joint arm: each joint whose locking (at
+    :data:`LOCK_PROBE`) leaves a covered 6R arm, then the swivel angle if the arm has a
+    spherical shoulder and wrist. A form counts only when its free joints reach a 6-D set of
+    poses (full rank at a generic configuration): the WAM-7 with its elbow (joint 4) locked
+    has a spherical shoulder and wrist left, which the spherical-wrist solver accepts, but
+    every target of it is singular (a turn about the shoulder-wrist line remains). Other
+    arms: none. The one list of covered arms: the tests and the IK benchmark run it over the
+    shipped and the published arms.
 
     >>> from dhkin import load_robot
-    >>> wam = load_robot("wam7")
-    >>> q = np.array([0.3, 0.5, -0.4, 1.6, 0.2, 0.6, -0.1])
-    >>> psi = float(swivel_angle(wam, q))
-    >>> result = solve(wam, wam.fk(q), swivel=psi)
-    >>> bool(np.any(np.all(np.abs(result.solutions - q) < 1e-9, axis=1)))
-    True
+    >>> [form.label or form.method for form in closed_forms(load_robot("ur5"))]
+    ['three-parallel']
+    >>> [form.label for form in closed_forms(load_robot("wam7"))]
+    ['lock q1', 'lock q2', 'lock q3', 'swivel']
     """
-    structure = closed_form_ik(robot, None, True).structure
-    first = robot.chain.constant_transforms()[0]          # P: axis 1 is its z axis
-    directions, points = joint_axes(robot, q)             # (..., 7, 3), world frame
-    lead = directions.shape[:-2]
-    directions, points = directions.reshape(-1, 7, 3), points.reshape(-1, 7, 3)
-    shoulder = first[:3, :3] @ structure.shoulder + first[:3, 3]
-    elbows = points[:, 3] + directions[:, 3] * structure.shoulder_in_4[2]
-    wrists = points[:, 4] + directions[:, 4] * structure.wrist_on_5
-    psi = np.empty(elbows.shape[0])
-    swivel_angles(shoulder, elbows, wrists, np.ascontiguousarray(first[:3, 2]),
-                         np.ascontiguousarray(first[:3, 0]), psi)
-    return psi.reshape(lead)
+    if robot.n == 6:
+        options = [(None, False)]
+    elif robot.n == 7:
+        options = [(joint, False) for joint in range(1, 8)] + [(None, True)]
+    else:
+        return ()
+    forms = []
+    for joint, swivel in options:
+        lock = None if joint is None else {joint: LOCK_PROBE}
+        try:
+            method = closed_form_ik(robot, lock, swivel).method
+        except ValueError:
+            continue
+        if _full_rank(robot, joint):
+            forms.append(ClosedForm(method, joint, swivel))
+    return tuple(forms)
 
 
-def self_motion(robot: Robot, q, swivels) -> np.ndarray:
-    """Joint paths of the self-motion through ``q`` of a 7-joint arm: shape (m, 7), radians.
-
-    The flange stays at ``robot.fk(q)`` while the swivel angle takes the values ``swivels``
-    (m,) rad; the branch is the one containing ``q``. Rows are NaN where that branch has no
-    solution (or at a singular swivel angle).
-    """
-    q = robot.check_q(q).astype(float)
-    pose = robot.fk(q)
-    own = solve(robot, pose, swivel=float(swivel_angle(robot, q)))
-    diff = np.abs(wrap_to_pi(own.solutions - q)).max(axis=1)
-    if not len(own) or diff.min() > 1e-6:
-        raise ValueError("q is not on a regular branch of its own self-motion (singular?)")
-    branch = own.branches[int(np.argmin(diff))]
-    swivels = np.asarray(swivels, dtype=float).reshape(-1)
-    batch = solve_batch(robot, np.broadcast_to(pose, (swivels.shape[0], 4, 4)), swivel=swivels)
-    return batch.by_branch()[:, branch]
-
-
-# ----- forward kinematics, as the IK checks it -----------------------------------------------
+# ----- the check of a solution ---------------------------------------------------------------
 
 
 def pose_errors(robot: Robot, q, pose) -> tuple[np.ndarray, np.ndarray]:
-    """Position error (m) and largest rotation-entry error of ``fk(q)`` against ``pose``.
+    """How far ``robot.fk(q)`` is from ``pose``: the position error (m, largest coordinate)
+    and the largest rotation-entry error, two arrays of shape (...).
 
-    ``q`` (..., n) radians, ``pose`` (4, 4) or broadcastable; returns two arrays of shape (...).
+    ``q`` (..., n) radians, ``pose`` (4, 4) or broadcastable. The IK's acceptance test
+    (:data:`dhkin.tolerances.IK_POSE` on both), written as :func:`dhkin.spatial.pose_deviation`
+    of :meth:`dhkin.Robot.fk`.
     """
-    diff = robot.fk(q) - np.asarray(pose, dtype=float)
-    return (np.abs(diff[..., :3, 3]).max(axis=-1),
-            np.abs(diff[..., :3, :3]).max(axis=(-1, -2)))
-
-
-def compiled_fk(robot: Robot) -> Callable[[np.ndarray], np.ndarray]:
-    """A compiled flange-pose function ``q (n,) -> T (4, 4)`` for a revolute arm.
-
-    The same compiled chain walk that checks every IK solution
-    (:func:`dhkin._kernels.chain_pose`); for one configuration at a time it is much faster
-    than :meth:`Robot.fk` (which is batched numpy), and equal to it to rounding.
-
-    >>> from dhkin import load_robot
-    >>> ur5 = load_robot("ur5")
-    >>> q = np.array([0.1, -0.4, 0.9, 0.2, -0.3, 0.5])
-    >>> bool(np.allclose(compiled_fk(ur5)(q), ur5.fk(q), atol=1e-12))
-    True
-    """
-    chain_constants(robot)                     # revolute arms only (ValueError otherwise)
-    arguments = robot.chain.kernel_arguments()
-    n = robot.n
-
-    def fk(q) -> np.ndarray:
-        q = np.ascontiguousarray(q, dtype=float)
-        if q.shape != (n,):
-            raise ValueError(f"expected {n} joint values, got shape {q.shape}")
-        out = np.empty((4, 4))
-        flange_pose(q, *arguments, out)
-        return out
-
-    return fk
+    return pose_deviation(robot.fk(q), pose)

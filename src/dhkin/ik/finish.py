@@ -7,9 +7,9 @@ A structure's kernel (:mod:`dhkin.ik.spherical`, :mod:`~dhkin.ik.parallel`,
 wraps it to [-pi, pi) (:func:`dhkin.ik.trig.wrap_angle`) and then by 2 pi into its limits
 where that is possible (:func:`shift_into_limits`), checks it by forward kinematics of the
 robot's own chain (:func:`dhkin._kernels.chain_pose`, the same walk as the rest of dhkin,
-not the IK form), drops it above :data:`POSE_TOLERANCE` or when it repeats a kept solution
-(within :data:`SAME_TOLERANCE`, modulo 2 pi), and with ``within`` drops it when it violates
-a limit.
+not the IK form), drops it above :data:`dhkin.tolerances.IK_POSE` or when it repeats a kept
+solution (within :data:`dhkin.tolerances.IK_SAME`, modulo 2 pi), and with ``within`` drops it
+when it violates a limit.
 
 Conventions: radians, metres; the check chain is
 :meth:`dhkin.model.NumericChain.kernel_arguments` ``(angle, shift, prismatic, direction,
@@ -28,17 +28,14 @@ import numpy as np
 from numba import njit
 
 from .._kernels import chain_pose
+from ..tolerances import IK_POSE, IK_SAME
 from .flags import DROPPED_ERROR, DROPPED_LIMITS, MISC
 from .trig import TWO_PI, wrap_angle
 from .vectors import rigid_product
 
-__all__ = ["POSE_TOLERANCE", "SAME_TOLERANCE", "MAX_SOLUTIONS", "LOWER", "UPPER", "FIXED",
-           "shift_into_limits", "fk_error", "keep_pose", "flange_pose"]
+__all__ = ["MAX_SOLUTIONS", "LOWER", "UPPER", "FIXED", "shift_into_limits", "fk_error",
+           "scratch", "begin_pose", "keep_pose"]
 
-#: Every returned solution reproduces the target to this (metres; rotation-matrix entries).
-POSE_TOLERANCE = 1e-9
-#: Solutions closer than this (rad, every joint, modulo 2 pi) are the same solution.
-SAME_TOLERANCE = 1e-9
 #: Candidates per target: three two-way choices.
 MAX_SOLUTIONS = 8
 #: Rows of the ``joints`` (3, n) array.
@@ -60,7 +57,11 @@ def shift_into_limits(x, lower, upper):  # pragma: no cover - compiled
 def fk_error(target, q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base,
              tool):  # pragma: no cover - compiled
     """Largest position error (m) and rotation-entry error of the flange pose at ``q`` (n,)
-    against ``target`` (4x4); the chain is given by its kernel arguments."""
+    against ``target`` (4x4); the chain is given by its kernel arguments.
+
+    The compiled twin of :func:`dhkin.spatial.pose_deviation` of
+    :func:`dhkin.kinematics.compiled_fk` (tested to agree), on the frame tuple of
+    :func:`dhkin._kernels.chain_pose` without building the 4x4 pose."""
     xx, xy, xz, yx, yy, yz, zx, zy, zz, px, py, pz = chain_pose(
         q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, tool)
     position = max(abs(px - target[0, 3]), abs(py - target[1, 3]), abs(pz - target[2, 3]))
@@ -114,7 +115,7 @@ def keep_pose(target, candidates, ok, moving, joints, within, angle, shift,
             qf[moving[k]] = wrap_angle(candidates[b, k])
         perr, rerr = fk_error(target, qf, angle, shift, prismatic, direction, x_length, x_cos,
                               x_sin, base, tool)
-        if not (perr <= POSE_TOLERANCE and rerr <= POSE_TOLERANCE):
+        if not (perr <= IK_POSE and rerr <= IK_POSE):
             masks[MISC] |= DROPPED_ERROR
             continue
         for k in range(moving.shape[0]):
@@ -125,7 +126,7 @@ def keep_pose(target, candidates, ok, moving, joints, within, angle, shift,
             largest = 0.0
             for j in range(n):
                 largest = max(largest, abs(wrap_angle(qf[j] - kept_q[other, j])))
-            if largest < SAME_TOLERANCE:
+            if largest < IK_SAME:
                 same = True
                 break
         if same:
@@ -147,15 +148,3 @@ def keep_pose(target, candidates, ok, moving, joints, within, angle, shift,
         info[b, 0], info[b, 1], info[b, 2] = np.nan, np.nan, -1.0
         viol[b, :] = False
     return count
-
-
-@njit(cache=True)
-def flange_pose(q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, tool,
-                out):  # pragma: no cover - compiled
-    """Fill ``out`` (4, 4) with the flange pose at ``q`` (n,): :func:`chain_pose` as a matrix."""
-    xx, xy, xz, yx, yy, yz, zx, zy, zz, px, py, pz = chain_pose(
-        q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, tool)
-    out[0, 0], out[0, 1], out[0, 2], out[0, 3] = xx, yx, zx, px
-    out[1, 0], out[1, 1], out[1, 2], out[1, 3] = xy, yy, zy, py
-    out[2, 0], out[2, 1], out[2, 2], out[2, 3] = xz, yz, zz, pz
-    out[3, 0], out[3, 1], out[3, 2], out[3, 3] = 0.0, 0.0, 0.0, 1.0

@@ -39,7 +39,7 @@ NEAR = 2
 MISC = 3
 
 # Bits of masks[MISC].
-#: Candidates that missed the target by more than POSE_TOLERANCE were dropped.
+#: Candidates that missed the target by more than IK_POSE were dropped.
 DROPPED_ERROR = 1
 #: Solutions outside the joint limits were dropped (within_limits).
 DROPPED_LIMITS = 2

@@ -13,6 +13,11 @@ Conventions: the free chain ``P Rz(q1) C1 ... Rz(q6) C6`` of
 :class:`dhkin.ik.structure.FreeChain` (``cr`` (6, 3, 3), ``ct`` (6, 3)), the constants of
 :class:`dhkin.ik.structure.ThreeParallel`; radians, metres. Candidates are not yet
 checked: :mod:`dhkin.ik.finish` does that.
+
+The kind of each root (two, double, free, none: :func:`dhkin.ik.trig.roots`) sets the
+flags behind ``singular``. The kernels inline the functions of :mod:`dhkin.ik.trig` and read
+:mod:`dhkin.tolerances` at compile time; numba's disk cache of this module does not see a
+change there (delete ``dhkin/ik/__pycache__`` after one).
 """
 
 from __future__ import annotations

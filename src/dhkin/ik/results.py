@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .finish import POSE_TOLERANCE
+from ..tolerances import IK_POSE, IK_SINGULAR
 from .flags import (
     DOUBLE,
     DROPPED_ERROR,
@@ -22,7 +22,6 @@ from .flags import (
     SWIVEL_REFERENCE,
     UNREACHABLE,
 )
-from .trig import SINGULAR_TOLERANCE
 
 __all__ = ["IKResult", "IKBatch", "notes"]
 
@@ -38,16 +37,16 @@ class IKResult:
         joint limits by a multiple of 2 pi is (the one nearest its value in [-pi, pi));
         the others are left in [-pi, pi). Locked joints keep the given value.
     singular : bool
-        True when the target is (within ``SINGULAR_TOLERANCE``) singular for this problem:
-        a one-parameter family (then one representative per branch, free angle 0) or
-        merging branches. See ``notes`` for which joint.
+        True when the target is (within :data:`dhkin.tolerances.IK_SINGULAR`) singular for
+        this problem: a one-parameter family (then one representative per branch, free
+        angle 0) or merging branches. See ``notes`` for which joint.
     violations : ndarray of bool, shape (k, n)
         ``violations[i, j]``: joint ``j + 1`` of solution ``i`` is outside its limits.
     notes : tuple of str
         What happened: singular joints, branches dropped, the swivel reference used.
     errors : ndarray, shape (k, 2)
         Position error (m) and largest rotation-matrix entry error of ``fk`` of each
-        solution against the target (all below ``POSE_TOLERANCE``).
+        solution against the target (all below :data:`dhkin.tolerances.IK_POSE`).
     branches : ndarray of int, shape (k,)
         Branch index 0..7 of each solution (``4 i + 2 j + k`` for the root choices of the
         three two-way steps); the same branch varies continuously with the target away
@@ -137,7 +136,7 @@ def notes(masks, numbers: tuple[int, ...], names: tuple[str, ...]) -> tuple[str,
         out.append(f"singular: two branches merge in {joints(double)} (a double root)")
     if near:
         out.append(f"near-singular: {joints(near)} is nearly undetermined "
-                   f"(within {SINGULAR_TOLERANCE:g})")
+                   f"(within {IK_SINGULAR:g})")
     if misc & ELBOW_ON_LINE:
         out.append("singular: the elbow lies on the shoulder-wrist line (arm stretched or "
                    "folded), so the swivel angle does not place it")
@@ -147,7 +146,7 @@ def notes(masks, numbers: tuple[int, ...], names: tuple[str, ...]) -> tuple[str,
     if misc & UNREACHABLE:
         out.append("the wrist centre coincides with the shoulder centre")
     if misc & DROPPED_ERROR:
-        out.append(f"candidates that missed the target by more than {POSE_TOLERANCE:g} "
+        out.append(f"candidates that missed the target by more than {IK_POSE:g} "
                    "were dropped")
     if misc & DROPPED_LIMITS:
         out.append("solutions outside the joint limits were dropped (within_limits)")

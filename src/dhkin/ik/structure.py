@@ -34,11 +34,12 @@ from typing import ClassVar
 import numpy as np
 
 from ..model.dh import DHTable
-from ..spatial import nearest_point_to_lines
+from ..spatial import nearest_point_to_lines, point_in_frame, rigid_inverse, screw_z
+from ..tolerances import IK_LENGTH, IK_MEET, PARALLEL, ZERO, length_tolerance
 
-__all__ = ["chain_constants", "rz4", "inverse", "FreeChain", "free_chain", "frames_at_zero",
-           "SphericalWrist", "ThreeParallel", "Swivel", "find_spherical_wrist",
-           "find_three_parallel", "find_swivel", "detect"]
+__all__ = ["chain_constants", "FreeChain", "free_chain", "frames_at_zero", "SphericalWrist",
+           "ThreeParallel", "Swivel", "find_spherical_wrist", "find_three_parallel",
+           "find_swivel", "detect"]
 
 
 def chain_constants(robot: DHTable) -> tuple[np.ndarray, np.ndarray]:
@@ -57,22 +58,6 @@ def chain_constants(robot: DHTable) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"{robot.name}: closed-form IK covers revolute arms only "
                          f"(joint {joints} is prismatic)")
     return robot.chain.constant_transforms()
-
-
-def rz4(x: float) -> np.ndarray:
-    """The 4x4 rotation by ``x`` (rad) about z."""
-    c, s = math.cos(x), math.sin(x)
-    out = np.eye(4)
-    out[:2, :2] = [[c, -s], [s, c]]
-    return out
-
-
-def inverse(transform: np.ndarray) -> np.ndarray:
-    """Inverse of a rigid 4x4 transform."""
-    out = np.eye(4)
-    out[:3, :3] = transform[:3, :3].T
-    out[:3, 3] = -transform[:3, :3].T @ transform[:3, 3]
-    return out
 
 
 @dataclass(frozen=True)
@@ -118,7 +103,7 @@ def free_chain(robot: DHTable, lock: dict[int, float] | None = None) -> FreeChai
     merged: list[np.ndarray] = []
     for j in range(robot.n):
         if j + 1 in lock:
-            block = rz4(lock[j + 1]) @ constants[j]
+            block = screw_z(lock[j + 1]) @ constants[j]
             if merged:
                 merged[-1] = merged[-1] @ block
             else:
@@ -127,7 +112,7 @@ def free_chain(robot: DHTable, lock: dict[int, float] | None = None) -> FreeChai
             merged.append(constants[j].copy())
     c = np.array(merged)
     return FreeChain(np.array([j for j in range(robot.n) if j + 1 not in lock], dtype=np.int64),
-                     c, first, np.ascontiguousarray(inverse(first)),
+                     c, first, np.ascontiguousarray(rigid_inverse(first)),
                      np.ascontiguousarray(c[:, :3, :3]), np.ascontiguousarray(c[:, :3, 3]),
                      float(robot.length_scale))
 
@@ -155,13 +140,14 @@ def _axis(frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _meeting_point(frame_a, frame_b, scale: float, what: str) -> np.ndarray:
-    """The point where the axes (z) of two frames meet, or ValueError naming ``what``."""
+    """The point where the axes (z) of two frames meet (within
+    :data:`dhkin.tolerances.IK_MEET` of the length scale), or ValueError naming ``what``."""
     (p1, d1), (p2, d2) = _axis(frame_a), _axis(frame_b)
     try:
         point, miss = nearest_point_to_lines([p1, p2], [d1, d2])
     except ValueError:
         raise ValueError(f"{what}: the axes are parallel") from None
-    if 2.0 * miss > 1e-10 * scale:  # the nearest point is midway between the two lines
+    if 2.0 * miss > length_tolerance(IK_MEET, scale):  # the point is midway between the lines
         raise ValueError(f"{what}: the axes do not meet (they pass {2.0 * miss:.3g} m apart)")
     return point
 
@@ -169,13 +155,8 @@ def _meeting_point(frame_a, frame_b, scale: float, what: str) -> np.ndarray:
 def _check_on_axis(point, frame, scale: float, what: str) -> None:
     p, d = _axis(frame)
     off = (point - p) - ((point - p) @ d) * d
-    if np.linalg.norm(off) > 1e-10 * scale:
+    if np.linalg.norm(off) > length_tolerance(IK_MEET, scale):
         raise ValueError(f"{what}: the axis misses the point by {np.linalg.norm(off):.3g} m")
-
-
-def _in_frame(frame: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Coordinates of ``point`` in ``frame``."""
-    return frame[:3, :3].T @ (point - frame[:3, 3])
 
 
 def _on_z(height: float) -> np.ndarray:
@@ -255,20 +236,20 @@ def find_spherical_wrist(chain: FreeChain) -> SphericalWrist:
     frames = frames_at_zero(c)
     x = _meeting_point(frames[3], frames[4], scale, f"spherical wrist: axes {j(4)} and {j(5)}")
     _check_on_axis(x, frames[5], scale, f"spherical wrist: axis {j(6)}")
-    w = c[2] @ _on_z(_in_frame(frames[3], x)[2])
-    xf = inverse(c[5]) @ _on_z(_in_frame(frames[5], x)[2])
-    if np.hypot(w[0], w[1]) < 1e-9 * scale:
+    w = c[2] @ _on_z(point_in_frame(frames[3], x)[2])
+    xf = rigid_inverse(c[5]) @ _on_z(point_in_frame(frames[5], x)[2])
+    if np.hypot(w[0], w[1]) < length_tolerance(IK_LENGTH, scale):
         raise ValueError(f"spherical wrist: joint {j(3)} does not move the wrist centre")
     r1, t1 = c[0][:3, :3], c[0][:3, 3]
     a, b = r1.T @ t1, r1[2, :]
-    if np.hypot(b[0], b[1]) > 1e-9:
+    if np.hypot(b[0], b[1]) > PARALLEL:               # axes 1 and 2 not parallel
         kappa = float(a[:2] @ b[:2] / (b[:2] @ b[:2]))
-        if np.linalg.norm(a[:2] - kappa * b[:2]) > 1e-10 * scale:
+        if np.linalg.norm(a[:2] - kappa * b[:2]) > length_tolerance(IK_MEET, scale):
             raise ValueError(
                 f"spherical wrist, but joints {j(1)} and {j(2)} do not decouple (the "
                 "general case needs Pieper's quartic, not implemented)")
         parallel = False
-    elif np.hypot(a[0], a[1]) > 1e-9 * scale:
+    elif np.hypot(a[0], a[1]) > length_tolerance(IK_LENGTH, scale):
         kappa, parallel = 0.0, True
     else:
         raise ValueError(f"spherical wrist, but axes {j(1)} and {j(2)} coincide")
@@ -281,18 +262,18 @@ def find_three_parallel(chain: FreeChain) -> ThreeParallel:
     c, scale, j = chain.constants, chain.scale, chain.joint_number
     frames = frames_at_zero(c)
     for k in (1, 2):
-        if abs(c[k][2, 2] - 1.0) > 1e-12:
+        if abs(c[k][2, 2] - 1.0) > ZERO:
             raise ValueError(f"three parallel axes: axes {j(k + 1)} and {j(k + 2)} are not "
                              "parallel with the same direction")
-    if np.hypot(c[0][0, 2], c[0][1, 2]) < 1e-9:
+    if np.hypot(c[0][0, 2], c[0][1, 2]) < PARALLEL:
         raise ValueError(f"three parallel axes: axis {j(1)} is parallel to them too")
-    if np.hypot(c[3][2, 0], c[3][2, 1]) < 1e-9:
+    if np.hypot(c[3][2, 0], c[3][2, 1]) < PARALLEL:
         raise ValueError(f"three parallel axes: axis {j(5)} is parallel to them too")
     y = _meeting_point(frames[4], frames[5], scale,
                        f"three parallel axes: axes {j(5)} and {j(6)}")
-    height = float(_in_frame(frames[1], y)[2])
-    yf = inverse(c[5]) @ _on_z(_in_frame(frames[5], y)[2])
-    if min(np.hypot(*c[1][:2, 3]), np.hypot(*c[2][:2, 3])) < 1e-9 * scale:
+    height = float(point_in_frame(frames[1], y)[2])
+    yf = rigid_inverse(c[5]) @ _on_z(point_in_frame(frames[5], y)[2])
+    if min(np.hypot(*c[1][:2, 3]), np.hypot(*c[2][:2, 3])) < length_tolerance(IK_LENGTH, scale):
         raise ValueError("three parallel axes, but a link between them has no length")
     beta = np.array([math.atan2(c[1][1, 0], c[1][0, 0]), math.atan2(c[2][1, 0], c[2][0, 0])])
     return ThreeParallel(np.ascontiguousarray(yf[:3]), height, beta)
@@ -306,11 +287,12 @@ def find_swivel(chain: FreeChain) -> Swivel:
     _check_on_axis(s, frames[2], scale, "swivel: shoulder axis 3")
     w = _meeting_point(frames[4], frames[5], scale, "swivel: wrist axes 5 and 6")
     _check_on_axis(w, frames[6], scale, "swivel: wrist axis 7")
-    s3 = _in_frame(frames[3], s)
-    w5 = float(_in_frame(frames[4], w)[2])
+    s3 = point_in_frame(frames[3], s)
+    w5 = float(point_in_frame(frames[4], w)[2])
     c4 = c[3] @ _on_z(w5)
-    wf = inverse(c[6]) @ _on_z(_in_frame(frames[6], w)[2])
-    if np.hypot(c4[0], c4[1]) < 1e-9 * scale or np.hypot(s3[0], s3[1]) < 1e-9 * scale:
+    wf = rigid_inverse(c[6]) @ _on_z(point_in_frame(frames[6], w)[2])
+    zero = length_tolerance(IK_LENGTH, scale)
+    if np.hypot(c4[0], c4[1]) < zero or np.hypot(s3[0], s3[1]) < zero:
         raise ValueError("swivel: the elbow (joint 4) does not change the shoulder-wrist "
                          "distance")
     return Swivel(np.ascontiguousarray(wf[:3]), np.ascontiguousarray(s),

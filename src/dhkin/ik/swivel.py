@@ -33,9 +33,10 @@ import math
 
 from numba import njit
 
+from ..tolerances import IK_ALONG, IK_FREE, IK_SINGULAR
 from .finish import begin_pose, keep_pose, scratch
 from .flags import COUNT, ELBOW_ON_LINE, MISC, SWIVEL_REFERENCE, UNREACHABLE, mark
-from .trig import FREE_TOLERANCE, NO_ROOT, SINGULAR_TOLERANCE, heron, roots, three_axes
+from .trig import NO_ROOT, heron, roots, three_axes
 from .vectors import (
     add,
     cross,
@@ -66,11 +67,12 @@ def swivel_reference(u, axis, fallback):  # pragma: no cover - compiled
 
     ``r`` is the part of ``axis`` (the unit direction of axis 1) perpendicular to the unit
     vector ``u`` (from the shoulder to the wrist centre); when ``u`` is (nearly) along axis
-    1 (``|u x axis|^2 < 1e-12``, ``along`` True) it is the part of ``fallback`` (the x axis
-    of frame 0) instead. All three are 3-tuples in one frame; so is ``r``.
+    1 (``|u x axis|^2`` below :data:`dhkin.tolerances.IK_ALONG`, ``along`` True) it is the
+    part of ``fallback`` (the x axis of frame 0) instead. All three are 3-tuples in one
+    frame; so is ``r``.
     """
     c = cross(u, axis)
-    along = dot(c, c) < 1e-12
+    along = dot(c, c) < IK_ALONG
     ref = fallback if along else axis
     return unit(sub(ref, scaled(dot(ref, u), u))), along
 
@@ -106,7 +108,7 @@ def swivel_pose(tr, tt, cr, ct, wf, s0, s3, c4, psi, scale, q, ok,
     """
     sw = sub(add(mat_vec(tr, wf), tt), s0)
     d2 = dot(sw, sw)
-    if d2 <= (FREE_TOLERANCE * scale) ** 2:
+    if d2 <= (IK_FREE * scale) ** 2:
         masks[MISC] |= UNREACHABLE
         return
     # |Rz(q4) c4 - s3| = |W - S|: a planar triangle across axis 4, sides |c4_xy|, |s3_xy|, rho
@@ -137,11 +139,11 @@ def swivel_pose(tr, tt, cr, ct, wf, s0, s3, c4, psi, scale, q, ok,
         u3 = unit(sub((c * c4[0] - s * c4[1], s * c4[0] + c * c4[1], c4[2]), s3))
         ep = sub(es, scaled(dot(es, u3), u3))
         ne = math.sqrt(dot(ep, ep))
-        if ne <= SINGULAR_TOLERANCE * scale:
+        if ne <= IK_SINGULAR * scale:
             masks[MISC] |= ELBOW_ON_LINE
-        if ne <= FREE_TOLERANCE * scale:               # elbow on the line SW: any normal
+        if ne <= IK_FREE * scale:               # elbow on the line SW: any normal
             ep = cross(u3, (0.0, 0.0, 1.0))
-            if dot(ep, ep) < 1e-12:
+            if dot(ep, ep) < IK_ALONG:
                 ep = cross(u3, (1.0, 0.0, 0.0))
         v3 = unit(ep)
         local = (u3, v3, cross(u3, v3))                # rows: transpose of the columns

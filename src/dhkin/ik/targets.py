@@ -17,12 +17,10 @@ import math
 import numpy as np
 from numba import njit
 
+from ..tolerances import IK_ORTHONORMAL, IK_RIGID, ZERO
 from .vectors import cross, dot, mat_t_mat, matrix
 
-__all__ = ["RIGID_TOLERANCE", "rigidity", "check_poses", "check_lock"]
-
-#: A pose whose rotation part is further than this from orthonormal is refused.
-RIGID_TOLERANCE = 1e-6
+__all__ = ["rigidity", "check_poses", "check_lock"]
 
 
 @njit(cache=True)
@@ -51,8 +49,10 @@ def rigidity(poses):  # pragma: no cover - compiled
 def check_poses(poses) -> np.ndarray:
     """Poses as a contiguous (N, 4, 4) float array (a copy), rigid, or ValueError.
 
-    Rotation parts within ``RIGID_TOLERANCE`` of orthonormal are re-orthonormalised (the
-    nearest rotation), so solutions reproduce that rotation.
+    Rotation parts further than :data:`dhkin.tolerances.IK_RIGID` from orthonormal are
+    refused; those within it (and further than ``IK_ORTHONORMAL``) are re-orthonormalised
+    (the nearest rotation), so solutions reproduce that rotation. The last row must be
+    ``[0, 0, 0, 1]`` within :data:`dhkin.tolerances.ZERO`.
     """
     try:
         poses = np.array(poses, dtype=float)
@@ -65,15 +65,15 @@ def check_poses(poses) -> np.ndarray:
     bottom, deviation, det = rigidity(poses)
     if not np.isfinite(bottom + deviation + det):
         raise ValueError("a pose contains a non-finite number")
-    if bottom > 1e-12:
+    if bottom > ZERO:
         raise ValueError(f"not a rigid transform: the last row must be [0, 0, 0, 1] "
                          f"(off by {bottom:.3g})")
-    if deviation > RIGID_TOLERANCE:
+    if deviation > IK_RIGID:
         raise ValueError(f"not a rigid transform: the rotation part is not orthonormal "
                          f"(R^T R - I off by {deviation:.3g})")
     if det < 0:
         raise ValueError("not a rigid transform: the rotation part is a reflection (det -1)")
-    if deviation > 1e-13:  # the nearest rotation (polar decomposition)
+    if deviation > IK_ORTHONORMAL:  # the nearest rotation (polar decomposition)
         u, _, vt = np.linalg.svd(poses[:, :3, :3])
         poses[:, :3, :3] = u @ vt
     poses[:, 3] = (0.0, 0.0, 0.0, 1.0)

@@ -11,7 +11,9 @@ Also the compiled twin of :func:`dhkin.spatial.wrap_to_pi` (:func:`wrap_angle`),
 cancellation-free forms of the discriminants (:func:`heron`, :func:`spherical_heron`) that
 tell a double root from two close ones. All angles are radians; ``scale`` arguments are
 the size of the coefficients (metres, or metres squared, or 1), against which the
-tolerances are relative. Vectors and rotations are tuples (see :mod:`dhkin.ik.vectors`).
+tolerances (:data:`dhkin.tolerances.IK_SINGULAR`, ``IK_FREE``, ``IK_CLIP``, compile-time
+constants of these kernels) are relative. Vectors and rotations are tuples (see
+:mod:`dhkin.ik.vectors`).
 
 >>> x1, x2, kind = roots(1.0, 0.0, 0.5, math.nan, False, 1.0)   # cos x = 1/2
 >>> round(math.degrees(x1)), round(math.degrees(x2)), kind == TWO_ROOTS
@@ -24,25 +26,20 @@ import math
 
 from numba import njit
 
+from ..tolerances import IK_CLIP, IK_FREE, IK_ROUNDING, IK_SINGULAR
 from .vectors import mat_mat, mat_t_mat, mat_t_vec, rz_times, transpose
 
-__all__ = ["SINGULAR_TOLERANCE", "FREE_TOLERANCE", "CLIP_TOLERANCE", "TWO_PI", "TWO_ROOTS",
-           "DOUBLE_ROOT", "FREE_ANGLE", "NEAR_FREE", "NO_ROOT", "roots", "distance_roots",
-           "angle_from_z", "spherical_heron", "heron", "align", "three_axes", "wrap_angle"]
+__all__ = ["TWO_PI", "TWO_ROOTS", "DOUBLE_ROOT", "FREE_ANGLE", "NEAR_FREE", "NO_ROOT", "roots",
+           "distance_roots", "angle_from_z", "spherical_heron", "heron", "align", "three_axes",
+           "wrap_angle"]
 
-#: Distance (rad, or relative) from a degenerate step below which a target is called singular.
-SINGULAR_TOLERANCE = 1e-7
-#: Below this (relative to ``scale``) a coefficient vector is treated as zero: the angle is
-#: free (a family of solutions).
-FREE_TOLERANCE = 1e-12
-#: How far (relative) a cosine may exceed 1 by rounding and still count as a double root.
-CLIP_TOLERANCE = 1e-11
+#: A full turn (rad).
 TWO_PI = 2.0 * math.pi
 
 # Kinds of root of a cos(x) + b sin(x) = c.
 #: Two distinct roots.
 TWO_ROOTS = 0
-#: The two roots are within SINGULAR_TOLERANCE of merging.
+#: The two roots are within IK_SINGULAR of merging.
 DOUBLE_ROOT = 1
 #: ``a = b = c = 0``: any x solves it (0 is returned).
 FREE_ANGLE = 2
@@ -73,32 +70,36 @@ def roots(a, b, c, g2, merge, scale):  # pragma: no cover - compiled
     when it is known more accurately than that difference (NaN: compute it), since near a
     double root the difference loses the digits that tell the two roots apart.
 
-    ``kind`` is TWO_ROOTS; DOUBLE_ROOT when the roots are within SINGULAR_TOLERANCE of
-    merging (with ``merge`` they are merged into one, which suits equations whose residual
-    is second order in the root, such as distances; orientation equations keep both);
+    ``kind`` is TWO_ROOTS; DOUBLE_ROOT when the roots are within IK_SINGULAR of
+    merging, or (``g^2`` by difference) when ``g^2`` is within the rounding of ``c`` seen
+    through the difference, ``2 |(a, b)| IK_ROUNDING scale`` (with ``merge`` they are merged
+    into one, which suits equations whose residual is second order in the root, such as
+    distances; orientation equations keep both);
     NEAR_FREE (two roots, but ``(a, b)`` is nearly zero: close to a family); FREE_ANGLE
     (``a = b = c = 0``: any x, x = 0 is returned); or NO_ROOT. ``scale`` is the size of the
     coefficients.
     """
     r = math.hypot(a, b)
-    if r <= FREE_TOLERANCE * scale:
-        if abs(c) <= CLIP_TOLERANCE * scale:
+    if r <= IK_FREE * scale:
+        if abs(c) <= IK_CLIP * scale:
             return 0.0, 0.0, FREE_ANGLE
         return 0.0, 0.0, NO_ROOT
     base = math.atan2(b, a)
+    floor = 0.0
     if math.isnan(g2):
         g2 = (r - c) * (r + c)
+        floor = 2.0 * r * IK_ROUNDING * scale
     if g2 <= 0.0:
-        if abs(c) - r > CLIP_TOLERANCE * scale:
+        if abs(c) - r > IK_CLIP * scale:
             return 0.0, 0.0, NO_ROOT
         half = 0.0 if c > 0.0 else math.pi
         return base + half, base - half, DOUBLE_ROOT
     g = math.sqrt(g2)
-    if g <= SINGULAR_TOLERANCE * r:
+    if g <= IK_SINGULAR * r or g2 <= floor:
         half = (0.0 if c > 0.0 else math.pi) if merge else math.atan2(g, c)
         return base + half, base - half, DOUBLE_ROOT
     half = math.atan2(g, c)
-    kind = NEAR_FREE if r <= SINGULAR_TOLERANCE * scale else TWO_ROOTS
+    kind = NEAR_FREE if r <= IK_SINGULAR * scale else TWO_ROOTS
     return base + half, base - half, kind
 
 
@@ -137,10 +138,10 @@ def align(py, px, vy, vx, scale):  # pragma: no cover - compiled
     is nearly zero, else TWO_ROOTS (meaning: determined).
     """
     rp = math.hypot(px, py)
-    if rp <= FREE_TOLERANCE * scale:
+    if rp <= IK_FREE * scale:
         return 0.0, FREE_ANGLE
     x = math.atan2(py, px) - math.atan2(vy, vx)
-    return x, (NEAR_FREE if rp <= SINGULAR_TOLERANCE * scale else TWO_ROOTS)
+    return x, (NEAR_FREE if rp <= IK_SINGULAR * scale else TWO_ROOTS)
 
 
 @njit(cache=True)

@@ -36,6 +36,8 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
+from ..spatial import screw_x, screw_z
+
 __all__ = [
     "CONVENTIONS",
     "JOINT_TYPES",
@@ -152,17 +154,6 @@ def joint_symbols(joints) -> tuple[sp.Symbol, ...]:
 # ----- the numeric chain ------------------------------------------------------------------
 
 
-def _screw_x(length: float, cos_alpha: float, sin_alpha: float) -> np.ndarray:
-    return np.array([[1.0, 0.0, 0.0, length], [0.0, cos_alpha, -sin_alpha, 0.0],
-                     [0.0, sin_alpha, cos_alpha, 0.0], [0.0, 0.0, 0.0, 1.0]])
-
-
-def _screw_z(angle: float, shift: float) -> np.ndarray:
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, shift],
-                     [0.0, 0.0, 0.0, 1.0]])
-
-
 @dataclass(frozen=True, eq=False)
 class NumericChain:
     """The arm as ``base X_0 Z_1(q_1) X_1 ... Z_n(q_n) X_n tool``, in float arrays.
@@ -192,14 +183,14 @@ class NumericChain:
 
     def screw_x(self, k: int) -> np.ndarray:
         """``X_k`` as a 4x4 array (k = 0..n)."""
-        return _screw_x(self.x_length[k], self.x_cos[k], self.x_sin[k])
+        return screw_x(self.x_length[k], self.x_cos[k], self.x_sin[k])
 
     def screw_z(self, i: int, value: float = 0.0) -> np.ndarray:
         """``Z_i`` (i 0-based joint index) at joint value ``value`` (rad or m), 4x4."""
         value = self.direction[i] * value
         if self.prismatic[i]:
-            return _screw_z(self.angle[i], self.shift[i] + value)
-        return _screw_z(self.angle[i] + value, self.shift[i])
+            return screw_z(self.angle[i], self.shift[i] + value)
+        return screw_z(self.angle[i] + value, self.shift[i])
 
     def constant_transforms(self) -> tuple[np.ndarray, np.ndarray]:
         """The chain as ``T(q) = P M_1(q_1) C_1 M_2(q_2) C_2 ... M_n(q_n) C_n``.

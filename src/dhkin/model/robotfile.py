@@ -25,7 +25,9 @@ transforms ``Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll)`` with ``rpy = [roll, pitch, 
 
 Every problem with a file raises :class:`RobotFileError` with one line that names the file,
 the joint (1-based) and the field. Nothing in a file is ever executed: values go through the
-grammar of :mod:`dhkin.model.expr`, never through ``eval`` or ``sympify``.
+grammar of :mod:`dhkin.model.expr`, never through ``eval`` or ``sympify``. Only the errors
+that bad input can cause become a :class:`RobotFileError` (:data:`INPUT_ERRORS`); any other
+exception is a bug of dhkin and is raised as it is.
 """
 
 from __future__ import annotations
@@ -43,11 +45,20 @@ from .dh import CONVENTIONS, JOINT_TYPES, DHTable, Joint, rpy_transform
 from .expr import ExpressionError, exact_number, parse_expression
 from .files import InputFileError, read_bounded
 
-__all__ = ["RobotFileError", "MAX_FILE_BYTES", "read_robot_file", "table_from_dict",
-           "shipped_robots", "robots_folder"]
+__all__ = ["RobotFileError", "MAX_FILE_BYTES", "MAX_JOINTS", "MAX_NESTING", "INPUT_ERRORS",
+           "read_robot_file", "table_from_dict", "shipped_robots", "robots_folder"]
 
+#: The largest robot file read (bytes).
 MAX_FILE_BYTES = 1 << 20
+#: The most joints a robot file may list.
 MAX_JOINTS = 64
+
+#: The exceptions that a bad robot description can raise while it is checked and built
+#: (sympy's errors from the grammar's exact arithmetic are ValueErrors, TypeErrors or
+#: ArithmeticErrors): the last safety net of :func:`read_robot_file` turns them into a
+#: one-line :class:`RobotFileError`. Everything else (a RuntimeError, an AttributeError...)
+#: is a programming error and propagates.
+INPUT_ERRORS = (ValueError, TypeError, KeyError, ArithmeticError, RecursionError)
 
 _TOP_FIELDS = ("name", "source", "description", "convention", "joints", "tool", "base")
 _TOP_REQUIRED = ("name", "convention", "joints")
@@ -108,6 +119,7 @@ _StrictLoader.add_constructor("tag:yaml.org,2002:int", _StrictLoader.construct_y
 _OPENING = (yaml.FlowSequenceStartToken, yaml.FlowMappingStartToken,
             yaml.BlockSequenceStartToken, yaml.BlockMappingStartToken)
 _CLOSING = (yaml.FlowSequenceEndToken, yaml.FlowMappingEndToken, yaml.BlockEndToken)
+#: The deepest nesting of YAML collections accepted.
 MAX_NESTING = 32
 
 
@@ -162,7 +174,11 @@ def _value(raw: Any, where: str, joint: int | None, name: str) -> sp.Expr:
     if isinstance(raw, float):
         if not math.isfinite(raw):
             raise RobotFileError(f"expected a finite real number, got {raw}", where, joint, name)
-        return exact_number(repr(raw))
+        try:
+            return exact_number(repr(raw))
+        except ExpressionError as error:
+            raise RobotFileError(f"the number {raw!r} cannot be used: {error}", where, joint,
+                                 name) from None
     if isinstance(raw, str):
         try:
             return parse_expression(raw)
@@ -328,7 +344,7 @@ def read_robot_file(path_or_name: str | Path) -> DHTable:
         return table_from_dict(_read_yaml(text, where), where)
     except RobotFileError:
         raise
-    except Exception as error:  # a safety net: a bad file must never end in a traceback
+    except INPUT_ERRORS as error:  # a safety net: a bad file must never end in a traceback
         reason = " ".join(str(error).split())[:100]
         raise RobotFileError(f"cannot use this robot description ({type(error).__name__}: "
                              f"{reason})", where) from None

@@ -4,7 +4,8 @@ Tables copied from datasheets and other toolboxes write ``alpha = 1.57079632679`
 ``pi/2`` is meant. Read exactly, that is a rational number whose cosine is not zero, and the
 exact singularity analysis then sees a different arm: factors that belong apart merge, and
 their zeros move. :func:`snapped_table` replaces every constant that lies within a relative
-``1e-9`` of a *simple* value by that value, and says which ones it replaced:
+``1e-9`` (:data:`dhkin.tolerances.SNAP`) of a *simple* value by that value, and says which
+ones it replaced:
 
 * angles (``alpha``, the revolute offsets, the prismatic ``theta``, the tool and base
   angles): ``k pi / m`` for ``m`` in 1..12 and 16, 18, 24, 36 (so 15 deg, 30 deg, 45 deg,
@@ -27,12 +28,10 @@ from dataclasses import dataclass, replace
 
 import sympy as sp
 
+from ..tolerances import SNAP
 from .dh import DHTable
 
-__all__ = ["RELATIVE_TOLERANCE", "Snap", "snap_angle", "snap_length", "snapped_table"]
-
-#: Two values closer than this (relative) are taken to be the same.
-RELATIVE_TOLERANCE = 1e-9
+__all__ = ["Snap", "snap_angle", "snap_length", "snapped_table"]
 
 _DENOMINATORS = tuple(range(1, 13)) + (16, 18, 24, 36)
 
@@ -50,11 +49,11 @@ class Snap:
     def note(self) -> str:
         where = f"joint {self.joint} {self.field}" if self.joint else self.field
         return (f"{where} = {float(self.written)!r} was read as {sp.sstr(self.value)} "
-                f"(within a relative {RELATIVE_TOLERANCE:g})")
+                f"(within a relative {SNAP:g})")
 
 
 def _close(x: float, y: float, scale: float) -> bool:
-    return abs(x - y) <= RELATIVE_TOLERANCE * max(abs(y), scale)
+    return abs(x - y) <= SNAP * max(abs(y), scale)
 
 
 def snap_angle(value: sp.Expr) -> sp.Expr:

@@ -1,0 +1,59 @@
+"""The book's example trajectories: task-space paths built to pass a singularity.
+
+The chapters on near-singular motion and on damped least squares follow straight tool
+paths with the orientation held (:func:`straight_line`), laid through a configuration near
+a singularity in the direction along which the joint of that singularity is still
+(:func:`still_joint_direction`), so that the path passes the singularity at its closest.
+The paths are then followed by :func:`dhkin.redundancy.track`.
+
+Poses (count, 4, 4) in metres, base frame; joint values in radians.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..robot import Robot
+from ..tolerances import ZERO
+
+__all__ = ["straight_line", "still_joint_direction"]
+
+
+def straight_line(pose, direction, before: float, after: float, count: int) -> np.ndarray:
+    """Poses (count, 4, 4) along a straight line through ``pose``, orientation held fixed.
+
+    The tool point moves from ``-before`` to ``+after`` metres along the unit vector
+    ``direction`` (base frame); sample ``k`` is at ``-before + k (before + after)/(count-1)``.
+
+    >>> line = straight_line(np.eye(4), [0.0, 2.0, 0.0], 0.1, 0.3, 5)
+    >>> line[:, 1, 3].round(12).tolist(), bool((line[:, :3, :3] == np.eye(3)).all())
+    ([-0.1, 0.0, 0.1, 0.2, 0.3], True)
+    """
+    pose = np.asarray(pose, dtype=float)
+    direction = np.asarray(direction, dtype=float)
+    direction = direction / np.linalg.norm(direction)
+    s = np.linspace(-before, after, count)
+    poses = np.repeat(pose[None], count, axis=0)
+    poses[:, :3, 3] = pose[:3, 3] + s[:, None] * direction
+    return poses
+
+
+def still_joint_direction(robot: Robot, q, joint: int, reference=(0.0, 0.0, 1.0)) -> np.ndarray:
+    """A tool translation (unit, base frame) along which joint ``joint`` (1-based) is still.
+
+    With the orientation held, the joint rates of a translation ``v`` are ``J^-1 [v; 0]``
+    (6-joint arm); the direction returned is perpendicular to row ``joint`` of the linear
+    block of ``J^-1`` and to ``reference``. A straight tool path through ``fk(q)`` in that
+    direction passes the configurations where that joint is at an extremum, so a path through
+    a point near a singularity in that joint (``theta5`` small, say) passes it at its
+    closest.
+    """
+    jac = robot.jacobian(q)
+    if jac.shape != (6, 6):
+        raise ValueError("still_joint_direction needs a 6-joint arm")
+    row = np.linalg.inv(jac)[joint - 1, :3]
+    direction = np.cross(row, np.asarray(reference, dtype=float))
+    norm = np.linalg.norm(direction)
+    if norm < ZERO:
+        raise ValueError("reference is parallel to the joint's rate row; pick another one")
+    return direction / norm

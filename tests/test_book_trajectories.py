@@ -1,0 +1,63 @@
+"""dhkin.book.trajectories: the book's example paths past a singularity.
+
+* ``straight_line``: evenly spaced tool points on the line, the orientation held;
+* ``still_joint_direction``: a translation along which the named joint does not move (its
+  rate in ``J^-1 [v; 0]`` is zero), perpendicular to the reference, and a path along it
+  passes that joint's extremum (checked by the closed-form IK along the path);
+* clear errors for a redundant arm and a reference along the joint's rate row.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import dhkin
+from dhkin import ik
+from dhkin.book import trajectories
+
+WAM6 = dhkin.load_robot("wam6")
+Q = np.array([0.3, -0.3, 0.6, 1.2, np.deg2rad(0.5), 0.5])
+
+
+def test_straight_line_holds_the_orientation():
+    pose = WAM6.fk(Q)
+    poses = trajectories.straight_line(pose, [3.0, 0.0, 4.0], 0.1, 0.2, 31)
+    assert poses.shape == (31, 4, 4)
+    np.testing.assert_array_equal(poses[:, :3, :3], np.broadcast_to(pose[:3, :3], (31, 3, 3)))
+    steps = np.diff(poses[:, :3, 3], axis=0)
+    np.testing.assert_allclose(steps, np.broadcast_to([0.006, 0.0, 0.008], (30, 3)), atol=1e-15)
+    np.testing.assert_allclose(poses[0, :3, 3], pose[:3, 3] - 0.1 * np.array([0.6, 0, 0.8]),
+                               atol=1e-15)
+    np.testing.assert_allclose(poses[-1, :3, 3], pose[:3, 3] + 0.2 * np.array([0.6, 0, 0.8]),
+                               atol=1e-15)
+
+
+@pytest.mark.parametrize("joint", [1, 3, 5])
+def test_still_joint_direction_keeps_the_joint_still(joint):
+    direction = trajectories.still_joint_direction(WAM6, Q, joint=joint)
+    assert np.linalg.norm(direction) == pytest.approx(1.0)
+    assert abs(direction[2]) < 1e-12                          # perpendicular to the reference
+    rates = np.linalg.solve(WAM6.jacobian(Q), np.concatenate([direction, np.zeros(3)]))
+    assert abs(rates[joint - 1]) < 1e-9 * np.abs(rates).max()
+
+
+def test_a_path_along_it_passes_the_joint_extremum():
+    """Along the path, the closed-form solution on the branch of Q has its smallest theta5 at
+    the middle, where the path passes through fk(Q)."""
+    direction = trajectories.still_joint_direction(WAM6, Q, joint=5)
+    poses = trajectories.straight_line(WAM6.fk(Q), direction, 0.02, 0.02, 41)
+    own = ik.solve(WAM6, poses[20])
+    branch = own.branches[int(np.argmin(np.abs(own.solutions - Q).max(axis=1)))]
+    solved = [ik.solve(WAM6, pose) for pose in poses]
+    theta5 = [r.solutions[list(r.branches).index(branch), 4] for r in solved]
+    assert int(np.argmin(np.abs(theta5))) == 20
+    assert theta5[20] == pytest.approx(Q[4], abs=1e-9)
+
+
+def test_still_joint_direction_errors():
+    with pytest.raises(ValueError, match="6-joint"):
+        trajectories.still_joint_direction(dhkin.load_robot("wam7"), np.zeros(7), joint=5)
+    row = np.linalg.inv(WAM6.jacobian(Q))[4, :3]
+    with pytest.raises(ValueError, match="parallel"):
+        trajectories.still_joint_direction(WAM6, Q, joint=5, reference=row)
