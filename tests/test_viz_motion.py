@@ -16,6 +16,7 @@ import pytest
 import dhkin
 from dhkin import ik, viz
 from dhkin import redundancy as rd
+from dhkin.book import trajectories
 from dhkin.viz import scene
 
 WAM7 = dhkin.load_robot("wam7")
@@ -34,7 +35,7 @@ def path():
 @pytest.fixture(scope="module")
 def runs():
     pose = WAM7.fk(Q)
-    poses = rd.straight_line(pose, [1.0, 0.0, 0.0], 0.0, 0.05, 26)
+    poses = trajectories.straight_line(pose, [1.0, 0.0, 0.0], 0.0, 0.05, 26)
     return {"pseudoinverse": rd.track(WAM7, poses, Q, dt=0.02),
             "damped": rd.track(WAM7, poses, Q, dt=0.02, method="adaptive-dls")}
 
