@@ -96,6 +96,7 @@ class IKBatch:
         return int(self.count.shape[0])
 
     def result(self, i: int) -> IKResult:
+        """The :class:`IKResult` of target ``i`` (0-based), as :func:`dhkin.ik.solve` gives it."""
         k = int(self.count[i])
         return IKResult(self.solutions[i, :k].copy(), bool(self.singular[i]),
                         self.violations[i, :k].copy(),

@@ -186,6 +186,7 @@ class SphericalWrist:
     kappa: float
 
     def kernel_arguments(self) -> tuple:
+        """The constants in the order the kernel takes them (the fields, in order)."""
         return self.wrist_in_3, self.wrist_in_flange, self.first_axes_parallel, self.kappa
 
 
@@ -205,6 +206,7 @@ class ThreeParallel:
     beta: np.ndarray
 
     def kernel_arguments(self) -> tuple:
+        """The constants in the order the kernel takes them (the fields, in order)."""
         return self.meet_in_flange, self.height, self.beta
 
 
@@ -227,6 +229,7 @@ class Swivel:
     wrist_on_5: float
 
     def kernel_arguments(self) -> tuple:
+        """The constants in the order the kernel takes them (the fields, in order)."""
         return self.wrist_in_flange, self.shoulder, self.shoulder_in_4, self.wrist_in_4
 
 

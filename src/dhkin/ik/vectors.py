@@ -1,8 +1,13 @@
 """Compiled 3-vector and 3x3 rotation algebra on tuples, for the IK kernels.
 
 A vector is a 3-tuple of floats and a matrix a 3-tuple of rows (nested tuples), so that the
-kernels keep everything on the stack: no small-array allocations in the inner loops. Every
-function is a numba ``njit`` function and so is callable from Python too:
+kernels keep everything on the stack: no small-array allocations in the inner loops. These
+are the compiled twins that the kernels need of plain numpy algebra (``@``, ``np.cross``)
+and of :mod:`dhkin.spatial` (``rz_times`` is the rotation part of
+:func:`dhkin.spatial.screw_z` applied on the left, ``rigid_product`` the product of two
+transforms); numpy code stays in :mod:`dhkin.spatial`, and the twins are tested against
+numpy (``tests/test_ik_parts.py``). Every function is a numba ``njit`` function and so is
+callable from Python too:
 
 >>> cross((1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
 (0.0, 0.0, 1.0)

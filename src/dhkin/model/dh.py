@@ -80,6 +80,7 @@ class Joint:
 
     @property
     def revolute(self) -> bool:
+        """Whether the joint turns (True) or slides (False)."""
         return self.type == "revolute"
 
     @property
@@ -179,6 +180,7 @@ class NumericChain:
 
     @property
     def n(self) -> int:
+        """Number of joints."""
         return int(self.angle.shape[0])
 
     def screw_x(self, k: int) -> np.ndarray:
@@ -258,6 +260,7 @@ class DHTable:
 
     @property
     def joint_names(self) -> list[str]:
+        """The joint symbols as text: ``["theta1", ..., "d3", ...]``."""
         return [str(s) for s in self.symbols]
 
     def joint_index(self, joint: int | str) -> int:
@@ -308,6 +311,7 @@ class DHTable:
 
     @property
     def has_spherical_wrist(self) -> bool:
+        """Whether the last three joint axes meet in one point (see :attr:`wrist_center_frame`)."""
         return self.wrist_center_frame is not None
 
     @cached_property

@@ -47,6 +47,7 @@ class Snap:
     value: sp.Expr
 
     def note(self) -> str:
+        """One line saying what was written and what was read instead."""
         where = f"joint {self.joint} {self.field}" if self.joint else self.field
         return (f"{where} = {float(self.written)!r} was read as {sp.sstr(self.value)} "
                 f"(within a relative {SNAP:g})")
