@@ -10,7 +10,8 @@ from the same rows as the book (:func:`dhkin.book.tables.dh_rows`).
 Its modules are loaded on first use (``dhkin.book.paper``), so ``__all__`` lists modules.
 """
 
-_SUBMODULES = ("glue", "grid", "notation", "paper", "report", "tables", "widgets")
+_SUBMODULES = ("glue", "grid", "notation", "paper", "report", "tables", "trajectories",
+               "widgets")
 __all__ = list(_SUBMODULES)
 
 
