@@ -55,7 +55,11 @@ __all__ = [
     "joint_symbols",
 ]
 
+#: The DH conventions a table may use: ``"standard"`` (Spong, Siciliano: joint i turns about
+#: z_{i-1}) and ``"modified"`` (Craig: joint i turns about z_i).
 CONVENTIONS = ("standard", "modified")
+#: The joint types: ``"revolute"`` (the variable is theta, rad) and ``"prismatic"`` (the
+#: variable is d, m).
 JOINT_TYPES = ("revolute", "prismatic")
 
 

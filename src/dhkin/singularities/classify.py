@@ -55,6 +55,8 @@ from .geometry import shoulder_point, shoulder_point_of, wrist_point
 
 __all__ = ["KINDS", "Classification", "parallel_pairs", "generic_wrist_pairs", "classify"]
 
+#: The classes a factor of det J (or of the minors) is named by: a wrist, elbow or shoulder
+#: singularity (by the geometry of the joint axes at its zeros), or other.
 KINDS = ("wrist", "elbow", "shoulder", "other")
 
 
