@@ -79,6 +79,24 @@ def solve_case(name, lock_joint, by_swivel, q, **options):
     return ik.solve(arm, arm.fk(q), **kwargs)
 
 
+#: Closer than this to a singularity of the arm (smallest singular value of the free
+#: joints' J, units of J) the joint values of a target are determined only to about the
+#: square root of the rounding, which can pass 1e-6 rad, and not every such singularity is a
+#: degenerate step of the solver (flagged): the published LWR4 with joint 2 locked is
+#: singular at q1 = q3 = q5 = q7 = 0 for any elbow angle, and with the elbow 1e-5 rad from
+#: straight its solution is 4e-3 rad from the generator (the pose is still reproduced to
+#: 1e-15). There the generator is not looked for.
+NEAR_SINGULAR = 1e-4
+
+
+def near_singular(arm, q, lock_joint) -> float:
+    """The smallest singular value of the Jacobian columns of the free joints at ``q``."""
+    jac = arm.jacobian(q)
+    if lock_joint is not None:
+        jac = np.delete(jac, lock_joint - 1, axis=1)
+    return float(np.linalg.svd(jac, compute_uv=False)[-1])
+
+
 def sample(arm, rng, count):
     return rng.uniform(arm.limits[:, 0], arm.limits[:, 1], size=(count, arm.n))
 
@@ -138,10 +156,10 @@ def test_every_solution_reproduces_the_target(name, lock_joint, by_swivel, data)
     assert result.solutions.shape == (len(result), arm.n) and len(result) <= 8
     assert result.violations.shape == result.solutions.shape
     assert np.all(result.errors <= TOL)
-    if not result.singular:
-        assert wrapped_distance(result.solutions, q).min() < 1e-6
-    else:
+    if result.singular:
         assert any("singular" in note for note in result.notes)
+    elif near_singular(arm, q, lock_joint) >= NEAR_SINGULAR:
+        assert wrapped_distance(result.solutions, q).min() < 1e-6
 
 
 def test_single_and_batch_agree():
@@ -270,6 +288,18 @@ def test_singular_targets_are_flagged_and_solved(name, q, joint):
     assert len(result) >= 1
     assert fk_errors(arm, result.solutions, arm.fk(q)) <= (TOL, TOL)
     assert any(joint in note for note in result.notes if note.startswith("singular"))
+
+
+def test_lwr4_elbow_nearly_straight_still_reproduces_the_pose():
+    """A singular target that no step of the solver sees as degenerate, next to the
+    stretched elbow: the solutions still reproduce the pose (the generator is only near,
+    see NEAR_SINGULAR)."""
+    arm = robot(str(PUBLISHED[0].parent / "kuka_lwr4.yaml"))
+    q = np.array([0.0, ik.LOCK_PROBE, 0.0, 1e-5, 0.0, 1.0, 0.0])
+    result = ik.solve(arm, arm.fk(q), lock={2: ik.LOCK_PROBE})
+    assert near_singular(arm, q, 2) < NEAR_SINGULAR
+    assert fk_errors(arm, result.solutions, arm.fk(q)) <= (TOL, TOL)
+    assert wrapped_distance(result.solutions, q).min() < 1e-2
 
 
 def test_double_root_on_a_short_lever_is_flagged():

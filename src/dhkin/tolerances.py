@@ -107,11 +107,13 @@ IK_FREE = 1e-12
 IK_CLIP = 1e-11
 
 #: The rounding of the coefficient ``c`` of ``a cos x + b sin x = c`` (relative to the size
-#: of the coefficients): when ``g^2 = a^2 + b^2 - c^2`` is found by that difference, two roots
-#: with ``g^2`` below ``2 |(a, b)|`` times this are indistinguishable from a double root. It
-#: matters where ``|(a, b)|`` is small against the size (a short lever: an elbow nearly
-#: straight), where the relative test of :data:`IK_SINGULAR` is below the rounding.
-IK_ROUNDING = 1e-14
+#: of the coefficients; it carries the rounding of the roots solved before it, about 1e-14
+#: on the LWR4, so this has a margin): when ``g^2 = a^2 + b^2 - c^2`` is found by that
+#: difference, two roots with ``g^2`` below ``2 |(a, b)|`` times this are indistinguishable
+#: from a double root. It matters where ``|(a, b)|`` is small against the size (a short
+#: lever: an elbow nearly straight), where the relative test of :data:`IK_SINGULAR` is below
+#: the rounding.
+IK_ROUNDING = 1e-13
 
 #: A target pose whose rotation part is further than this from orthonormal (largest entry of
 #: ``R^T R - I``, dimensionless) is refused.
