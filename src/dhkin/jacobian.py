@@ -26,7 +26,7 @@ case), the same parser for the numeric and the exact Jacobian.
 
 Numeric inputs ``q`` have shape ``(..., n)`` in radians (metres for prismatic joints);
 results have shape ``(..., 6, n)``. Large batches go to a compiled loop (numba, a required
-dependency; see :mod:`dhkin._kernels`), smaller ones to chunked numpy; both walk the same
+dependency; see ``dhkin._kernels``), smaller ones to chunked numpy; both walk the same
 :class:`dhkin.model.NumericChain`.
 """
 

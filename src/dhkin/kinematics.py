@@ -15,7 +15,7 @@ Standard DH (Spong, Siciliano) link transform, joint i::
 Modified DH (Craig): ``A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)``. The numeric
 path walks both as one chain of screws (see :mod:`dhkin.model.dh`): batched numpy
 (:func:`chain_walk`, the screws of :mod:`dhkin.spatial`), or compiled for one configuration
-at a time (:func:`compiled_fk`, the walk of :func:`dhkin._kernels.chain_pose` that also
+at a time (:func:`compiled_fk`, the walk of ``dhkin._kernels.chain_pose`` that also
 checks every IK solution). This module is the one home of forward kinematics.
 
 Angles are radians, lengths metres.
@@ -143,7 +143,7 @@ def compiled_fk(table: DHTable) -> Callable[[np.ndarray], np.ndarray]:
     """A compiled flange-pose function ``q (n,) -> T (4, 4)`` (rad, or m for prismatic
     joints; metres).
 
-    The compiled chain walk that checks every IK solution (:func:`dhkin._kernels.chain_pose`);
+    The compiled chain walk that checks every IK solution (``dhkin._kernels.chain_pose``);
     for one configuration at a time it is much faster than :func:`forward_kinematics` (which
     is batched numpy), and equal to it to rounding.
 

@@ -16,7 +16,7 @@ the DH model, kinematics, IK, redundancy resolution, singularity analysis and fi
   :func:`sign_normalised`.
 
 The compiled kernels keep twins of a few of these for their inner loops (numba cannot call
-numpy code that allocates per step): :mod:`dhkin._kernels` (the frame screws on 12-tuples)
+numpy code that allocates per step): ``dhkin._kernels`` (the frame screws on 12-tuples)
 and :mod:`dhkin.ik` (``wrap_angle``, ``fk_error``, the tuple algebra of
 :mod:`dhkin.ik.vectors`); each twin says whose twin it is and is tested against it.
 
@@ -82,7 +82,7 @@ def frame_screw_z(frame: tuple, cos_theta, sin_theta, shift) -> tuple:
     """The frame ``(x, y, z, p)`` (each (..., 3)) right-multiplied by ``Rz(theta) Tz(shift)``.
 
     ``cos_theta`` and ``sin_theta`` are scalars or (..., 1); ``shift`` (m) a scalar or
-    (..., 1). The compiled twin is :func:`dhkin._kernels.screw_z`.
+    (..., 1). The compiled twin is ``dhkin._kernels.screw_z``.
     """
     x, y, z, p = frame
     return (cos_theta * x + sin_theta * y, cos_theta * y - sin_theta * x, z, p + shift * z)
@@ -91,7 +91,7 @@ def frame_screw_z(frame: tuple, cos_theta, sin_theta, shift) -> tuple:
 def frame_screw_x(frame: tuple, length: float, cos_alpha: float, sin_alpha: float) -> tuple:
     """The frame ``(x, y, z, p)`` (each (..., 3)) right-multiplied by ``Tx(length) Rx(alpha)``
     (the frame itself when that is the identity). The compiled twin is
-    :func:`dhkin._kernels.screw_x`.
+    ``dhkin._kernels.screw_x``.
 
     >>> frame = tuple(np.eye(4)[:3, k] for k in range(4))
     >>> [v.tolist() for v in frame_screw_x(frame, 1.0, 0.0, 1.0)]

@@ -6,7 +6,7 @@ A structure's kernel (:mod:`dhkin.ik.spherical`, :mod:`~dhkin.ik.parallel`,
 :func:`keep_pose` turns each into a full joint vector (locked joints from the lock),
 wraps it to [-pi, pi) (:func:`dhkin.ik.trig.wrap_angle`) and then by 2 pi into its limits
 where that is possible (:func:`shift_into_limits`), checks it by forward kinematics of the
-robot's own chain (:func:`dhkin._kernels.chain_pose`, the same walk as the rest of dhkin,
+robot's own chain (``dhkin._kernels.chain_pose``, the same walk as the rest of dhkin,
 not the IK form), drops it above :data:`dhkin.tolerances.IK_POSE` or when it repeats a kept
 solution (within :data:`dhkin.tolerances.IK_SAME`, modulo 2 pi), and with ``within`` drops it
 when it violates a limit.
@@ -61,7 +61,7 @@ def fk_error(target, q, angle, shift, prismatic, direction, x_length, x_cos, x_s
 
     The compiled twin of :func:`dhkin.spatial.pose_deviation` of
     :func:`dhkin.kinematics.compiled_fk` (tested to agree), on the frame tuple of
-    :func:`dhkin._kernels.chain_pose` without building the 4x4 pose."""
+    ``dhkin._kernels.chain_pose`` without building the 4x4 pose."""
     xx, xy, xz, yx, yy, yz, zx, zy, zz, px, py, pz = chain_pose(
         q, angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, tool)
     position = max(abs(px - target[0, 3]), abs(py - target[1, 3]), abs(pz - target[2, 3]))

@@ -24,7 +24,7 @@ product::
 with ``X_0 = I`` and ``X_k`` from row ``k`` (standard), or ``X_{k-1}`` from row ``k`` and
 ``X_n = I`` (modified). Joint ``i`` moves about the z axis of the frame just before
 ``Z_i``. :class:`NumericChain` holds this form as float arrays; the numpy walk
-(:func:`dhkin.kinematics.chain_walk`), the compiled loops (:mod:`dhkin._kernels`) and the
+(:func:`dhkin.kinematics.chain_walk`), the compiled loops (``dhkin._kernels``) and the
 closed-form IK all read it, so the arm is described once.
 """
 

@@ -54,7 +54,7 @@ class SwivelCircle:
 def swivel_circle(robot: Robot, q) -> SwivelCircle:
     """The self-motion circle of a 7-joint arm with a spherical shoulder and wrist at ``q``.
 
-    ``q`` (7,) rad. The flange pose fixes S and W; the elbow angle (joint 4) fixes |SW|;
+    ``q`` (7,) rad. The flange pose fixes S and W; the elbow angle (joint 4) fixes ``|SW|``;
     what is left is a turn of the shoulder-elbow-wrist triangle about the line SW, which
     moves every point of links 3 and 4 on a circle about that line. Raises ValueError when
     the arm has no spherical shoulder and wrist (axes 1-3 or 5-7 do not meet in a point), or
