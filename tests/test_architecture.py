@@ -89,6 +89,17 @@ def package_of(name: str, path: Path) -> list[str]:
     return name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
 
 
+def from_target(node: ast.ImportFrom, package: list[str]) -> str | None:
+    """The dhkin module (dotted, relative to dhkin; ``""`` for dhkin itself) that
+    ``from X import ...`` reads, or None when X is not part of dhkin."""
+    if node.level:
+        base = package[:len(package) - node.level + 1]
+        return ".".join(base + ([node.module] if node.module else []))
+    if node.module and top(node.module) == "dhkin":
+        return node.module[len("dhkin."):] if node.module != "dhkin" else ""
+    return None
+
+
 def imports(name: str, path: Path) -> list[tuple[str, list[str], int, bool, bool]]:
     """``(module, names, line, at_module_level, relative)`` for every import of dhkin.
 
@@ -102,12 +113,8 @@ def imports(name: str, path: Path) -> list[tuple[str, list[str], int, bool, bool
     for node in ast.walk(tree):
         top_level = id(node) in module_level
         if isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package[:len(package) - node.level + 1]
-                target = ".".join(base + ([node.module] if node.module else []))
-            elif node.module and top(node.module) == "dhkin":
-                target = node.module[len("dhkin."):] if node.module != "dhkin" else ""
-            else:
+            target = from_target(node, package)
+            if target is None:
                 continue
             names = [a.name for a in node.names]
             for item in names:
@@ -133,12 +140,8 @@ def module_aliases(name: str, path: Path, tree: ast.Module) -> set[str]:
     bound = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package[:len(package) - node.level + 1]
-                target = ".".join(base + ([node.module] if node.module else []))
-            elif node.module and top(node.module) == "dhkin":
-                target = node.module[len("dhkin."):] if node.module != "dhkin" else ""
-            else:
+            target = from_target(node, package)
+            if target is None:
                 continue
             for alias in node.names:
                 if (f"{target}.{alias.name}" if target else alias.name) in MODULES:

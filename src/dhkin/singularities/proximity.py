@@ -119,8 +119,18 @@ class FactorDistance:
         return data
 
 
+class _ByKind:
+    """``factor(kind)`` for the results below: the entries of one kind."""
+
+    factors: tuple
+
+    def factor(self, kind: str) -> list:
+        """The entries (of ``factors``) of one kind: ``"wrist"``, ``"elbow"``, ...."""
+        return [f for f in self.factors if f.kind == kind]
+
+
 @dataclass(frozen=True)
-class DistanceResult:
+class DistanceResult(_ByKind):
     """What :func:`distance` returns: ``robot`` (its name), one :class:`FactorDistance` per
     singular set (``factors``, in the order of :func:`dhkin.singularities.analyse`) and
     ``sigma_min`` (...), that of J at ``q``."""
@@ -129,9 +139,6 @@ class DistanceResult:
     factors: tuple[FactorDistance, ...]
     sigma_min: np.ndarray
 
-    def factor(self, kind: str) -> list[FactorDistance]:
-        """The entries of one kind."""
-        return [f for f in self.factors if f.kind == kind]
 
     def to_json(self) -> dict:
         """The JSON of ``dhkin distance ROBOT --at ... --json``."""
@@ -172,7 +179,7 @@ class PathFactorDistance:
 
 
 @dataclass(frozen=True)
-class PathDistanceResult:
+class PathDistanceResult(_ByKind):
     """What :func:`path_distances` returns: ``robot`` (its name), ``rows`` (N), one
     :class:`PathFactorDistance` per singular set and ``sigma_min`` (N,)."""
 
@@ -181,9 +188,6 @@ class PathDistanceResult:
     factors: tuple[PathFactorDistance, ...]
     sigma_min: np.ndarray
 
-    def factor(self, kind: str) -> list[PathFactorDistance]:
-        """The entries of one kind."""
-        return [f for f in self.factors if f.kind == kind]
 
     def to_json(self) -> dict:
         """The JSON of ``dhkin distance ROBOT --path FILE --json``."""
