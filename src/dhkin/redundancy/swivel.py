@@ -29,7 +29,7 @@ class SwivelCircle:
 
     All in metres, base (world) frame: ``shoulder`` S, where axes 1-3 meet; ``wrist`` W,
     where axes 5-7 meet; ``elbow`` E, the point of axis 4 nearest S; ``axis`` the unit vector
-    u from S to W; ``centre`` C, the foot of E on the line SW; ``radius`` |E - C|;
+    u from S to W; ``centre`` C, the foot of E on the line SW; ``radius`` ``|E - C|``;
     ``reference`` r, the unit direction from which the swivel angle is measured (the part of
     axis 1 perpendicular to u, or the x axis of frame 0 when SW is along axis 1), so that the
     elbow at swivel angle psi is ``C + radius (cos psi r + sin psi u x r)``

@@ -67,7 +67,7 @@ class MeasurePlan:
 
 def sample_configurations(robot: Robot, compiled: CompiledSet) -> np.ndarray:
     """Configurations (2, n), radians, on the set's zero set: the nearest to each of the
-    two :data:`GENERIC_DEG` configurations. ValueError when the set has no real zero."""
+    two ``GENERIC_DEG`` configurations. ValueError when the set has no real zero."""
     generic = np.radians(np.array(GENERIC_DEG)[:, :robot.n])
     points = nearest(compiled, generic)[1]
     if not np.all(np.isfinite(points)):
