@@ -20,7 +20,6 @@
 from __future__ import annotations
 
 import dataclasses
-import gc
 import math
 from pathlib import Path
 
@@ -29,7 +28,7 @@ import pytest
 
 import dhkin
 from dhkin import ik
-from dhkin.ik import api, finish, structure, trig, vectors
+from dhkin.ik import finish, structure, trig, vectors
 from dhkin.ik.swivel import swivel_reference
 from dhkin.kinematics import compiled_fk, joint_axes
 from dhkin.redundancy import swivel_circle
@@ -195,19 +194,17 @@ def test_detect_gives_every_reason():
     assert "spherical wrist" in str(error.value) and "parallel" in str(error.value)
 
 
-def test_solvers_are_cached_per_table_and_go_with_it():
+def test_solvers_are_cached_per_table():
     """closed_form_ik uses the one cache policy (dhkin.model.cache.per_table): one solver per
-    table object and lock, and the solver does not keep its arm alive."""
-    arm = dhkin.load_robot("ur5")                      # a table object of its own
+    table (its exact content) and lock, shared by a second load of the same arm."""
+    arm = dhkin.load_robot("ur5")
     solver = ik.closed_form_ik(arm)
-    assert ik.closed_form_ik(arm, {}) is solver and solver.robot is arm
-    assert ik.closed_form_ik(dhkin.load_robot("ur5")) is not solver
-    size = api._solver.cache_size()
+    assert ik.closed_form_ik(arm, {}) is solver
+    assert solver.robot.fingerprint == arm.fingerprint
+    assert ik.closed_form_ik(dhkin.load_robot("ur5")) is solver
+    assert ik.closed_form_ik(arm, swivel=False) is solver
     pose = arm.fk(np.full(6, 0.3))
-    del arm
-    gc.collect()
-    assert api._solver.cache_size() == size - 1 and solver.robot is None
-    assert len(solver.solve(pose)) == 8                # it still solves on its own
+    assert len(solver.solve(pose)) == 8
 
 
 def test_lock_is_checked_in_one_place():

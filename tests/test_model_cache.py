@@ -1,12 +1,15 @@
-"""The one cache policy (dhkin.model.cache.per_table): per table object, bounded, freed."""
+"""The one cache policy (dhkin.model.cache.per_table): per table (its exact content),
+bounded."""
 
-import gc
+import dataclasses
+
+import sympy as sp
 
 from dhkin import load_robot
 from dhkin.model.cache import per_table
 
 
-def test_keyed_on_the_table_object_and_the_arguments():
+def test_keyed_on_the_table_content_and_the_arguments():
     calls = []
 
     @per_table(maxsize=8)
@@ -15,9 +18,14 @@ def test_keyed_on_the_table_object_and_the_arguments():
         return len(calls)
 
     first, second = load_robot("our"), load_robot("our")     # equal tables, two objects
-    assert build(first, 1) == build(first, 1) == 1
+    assert first is not second and first.fingerprint == second.fingerprint
+    assert build(first, 1) == build(first, 1) == build(second, 1) == 1
     assert build(first, 2) == 2
-    assert build(second, 1) == 3
+    moved = dataclasses.replace(first, tool=sp.Matrix(first.tool))
+    assert moved.fingerprint == first.fingerprint             # the same tool, a new matrix
+    shifted = dataclasses.replace(first, joints=(dataclasses.replace(
+        first.joints[0], a=first.joints[0].a + sp.Rational(1, 1000)),) + first.joints[1:])
+    assert build(shifted, 1) == 3                             # a different table
     assert len(calls) == 3
 
 
@@ -34,15 +42,3 @@ def test_bounded_least_recently_used_first():
     assert build(arm, "a") is a
     assert build(arm, "b") is not b
 
-
-def test_entries_go_with_their_table():
-    @per_table(maxsize=4)
-    def build(table):
-        return table.n
-
-    arm = load_robot("wam6")
-    build(arm)
-    assert build.cache_size() == 1
-    del arm
-    gc.collect()
-    assert build.cache_size() == 0

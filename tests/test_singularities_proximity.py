@@ -286,6 +286,10 @@ def test_results_are_frozen_records_with_json():
 
 
 def test_distance_model_is_cached_per_table():
+    """One model per table (its exact content): a second load of the same arm shares it, a
+    table that differs in any field does not."""
     arm = load_robot("our")
     assert distance_model(arm) is distance_model(arm)
-    assert distance_model(load_robot("our")) is not distance_model(arm)
+    assert distance_model(load_robot("our")) is distance_model(arm)
+    renamed = dataclasses.replace(arm, name="OUR, renamed")
+    assert distance_model(renamed) is not distance_model(arm)

@@ -12,7 +12,6 @@ kernel entry (``solve_poses`` of :mod:`dhkin.ik.spherical`, :mod:`~dhkin.ik.para
 
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,9 +54,8 @@ class ClosedFormIK:
     swivel : bool
         Solve a 7R arm by the swivel angle (the arm needs a spherical shoulder and wrist).
 
-    Attributes: ``robot`` (the robot, held weakly so that a cached solver does not keep its
-    arm alive: None once the robot is garbage-collected; solving needs only what the
-    solver copied), ``arm`` (the robot's name), ``lock`` (the checked dict), ``swivel``,
+    Attributes: ``robot`` (the robot it was built for, or an equal table: solvers are
+    cached per table), ``arm`` (the robot's name), ``lock`` (the checked dict), ``swivel``,
     ``chain`` (the :class:`~dhkin.ik.structure.FreeChain` with the locked joints merged),
     ``structure`` (its :class:`~dhkin.ik.structure.SphericalWrist`, ``ThreeParallel`` or
     ``Swivel`` constants), ``method`` (``structure.method``), ``joint_numbers`` (1-based
@@ -65,7 +63,7 @@ class ClosedFormIK:
     """
 
     def __init__(self, robot: Robot, lock: dict | None = None, swivel: bool = False):
-        self._robot = weakref.ref(robot)
+        self.robot = robot
         self.arm = robot.name
         self.lock = check_lock(lock, robot.n, robot.name)
         self.chain = free_chain(robot, self.lock)
@@ -104,11 +102,6 @@ class ClosedFormIK:
         self._arguments = (self.chain.kernel_arguments() + self.structure.kernel_arguments()
                            + (self.chain.joints, joints))
         self._check = robot.chain.kernel_arguments()
-
-    @property
-    def robot(self) -> Robot | None:
-        """The robot this solver was built for (None once it is garbage-collected)."""
-        return self._robot()
 
     def solve_batch(self, poses, swivel=None, within_limits: bool = False) -> IKBatch:
         """Solve N poses at once: ``poses`` (N, 4, 4) -> :class:`IKBatch`.

@@ -4,17 +4,17 @@ Several results are costly to build and depend only on the arm: the compiled sol
 closed-form IK, the exact analysis behind the distance to each singularity, the single-row
 kinematics of the iterative IK. They are kept here, under one rule:
 
-* the key is the table object itself (its identity: a :class:`dhkin.model.DHTable` is
-  compared by identity, ``eq=False``) and the extra arguments, which must be hashable;
+* the key is the table's identity, :attr:`dhkin.model.DHTable.fingerprint` (its exact
+  content: the same robot file loaded twice is one table, and its analysis is built once),
+  and the extra arguments, which must be hashable;
 * at most ``maxsize`` entries per cache, the least recently used dropped first, so a program
-  that loads many arms does not keep them all alive;
-* an entry goes when its table is garbage-collected.
+  that loads many arms does not keep them all alive (a cached value may hold its table: it
+  goes with the entry).
 """
 
 from __future__ import annotations
 
 import functools
-import weakref
 from collections import OrderedDict
 from collections.abc import Callable
 from typing import Any
@@ -23,7 +23,8 @@ __all__ = ["per_table"]
 
 
 def per_table(maxsize: int = 16) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
-    """Decorator: cache ``build(table, *args)`` per table object and hashable ``args``.
+    """Decorator: cache ``build(table, *args)`` per table (its fingerprint) and hashable
+    ``args``.
 
     The decorated function gains ``cache_clear()`` and ``cache_size()``.
 
@@ -33,8 +34,7 @@ def per_table(maxsize: int = 16) -> Callable[[Callable[..., Any]], Callable[...,
     ... def size(table):
     ...     calls.append(table.name)
     ...     return table.n
-    >>> arm = read_robot_file("our")
-    >>> size(arm), size(arm), calls
+    >>> size(read_robot_file("our")), size(read_robot_file("our")), calls
     (6, 6, ['Smokie OUR'])
     """
     if maxsize < 1:
@@ -43,20 +43,13 @@ def per_table(maxsize: int = 16) -> Callable[[Callable[..., Any]], Callable[...,
     def decorate(build: Callable[..., Any]) -> Callable[..., Any]:
         entries: OrderedDict[tuple, Any] = OrderedDict()
 
-        def forget(ident: int) -> None:
-            for key in [k for k in entries if k[0] == ident]:
-                del entries[key]
-
         @functools.wraps(build)
         def cached(table, *args):
-            key = (id(table), args)
+            key = (table.fingerprint, args)
             if key in entries:
                 entries.move_to_end(key)
                 return entries[key]
-            value = build(table, *args)
-            if not any(k[0] == id(table) for k in entries):
-                weakref.finalize(table, forget, id(table))
-            entries[key] = value
+            value = entries[key] = build(table, *args)
             while len(entries) > maxsize:
                 entries.popitem(last=False)
             return value

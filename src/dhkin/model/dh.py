@@ -339,6 +339,17 @@ class DHTable:
             frame_after_x=self.convention == "standard")
 
     @cached_property
+    def fingerprint(self) -> tuple:
+        """The table's exact content as one hashable value: its class and every field (name,
+        convention, joints, source, description, base, tool, path). Two tables with equal
+        fingerprints are the same arm to every function of the package, whichever object
+        holds them (a robot file loaded twice gives two objects, one fingerprint). The key of
+        :func:`dhkin.model.cache.per_table`."""
+        return (type(self), self.name, self.convention, self.joints, self.source,
+                self.description, sp.ImmutableMatrix(self.base), sp.ImmutableMatrix(self.tool),
+                self.path)
+
+    @cached_property
     def length_scale(self) -> float:
         """A length (m) typical of the arm: the sum of ``|a|``, ``|d|`` and the tool offset
         (1 when all are zero). Used to make tolerances relative."""

@@ -13,7 +13,6 @@ the Jacobian are the compiled single-configuration ones (:func:`dhkin.kinematics
 from __future__ import annotations
 
 import time
-import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -47,12 +46,10 @@ class NumericIKResult:
 @per_table()
 def _single_kinematics(robot: Robot) -> tuple[Callable, Callable]:
     """Compiled one-configuration ``fk(q)`` (4, 4) and ``jacobian(q)`` (6, n) of ``robot``,
-    cached per arm by :func:`dhkin.model.cache.per_table` (the functions hold the arm
-    weakly, so that the cache entry goes with it)."""
-    table = weakref.ref(robot)
+    cached per arm by :func:`dhkin.model.cache.per_table`."""
 
     def jac(q):
-        return jacobian(table(), q[None], method="compiled")[0]
+        return jacobian(robot, q[None], method="compiled")[0]
 
     return compiled_fk(robot), jac
 

@@ -210,7 +210,8 @@ class DistanceModel:
 @per_table(maxsize=8)
 def distance_model(robot: Robot) -> DistanceModel:
     """The :class:`DistanceModel` of ``robot`` (its analysis, compiled sets and measure
-    plans), built once per table object (:func:`dhkin.model.cache.per_table`)."""
+    plans), built once per table (:func:`dhkin.model.cache.per_table`: the same arm loaded
+    twice shares it)."""
     if not all(j.revolute for j in robot.joints):
         raise ValueError(f"{robot.name} has a prismatic joint: the distance in joint "
                          "degrees covers arms with revolute joints only")
