@@ -322,3 +322,18 @@ def test_reference_position_is_the_point_whose_velocity_the_jacobian_gives(name,
         assert np.allclose(numeric, robot.jacobian(row, point=point)[:3], atol=1e-8)
     each = np.array([reference_position(robot, row, point) for row in q])
     assert np.allclose(reference_position(robot, q[None], point)[0], each, atol=1e-15)
+
+
+@pytest.mark.parametrize("name", ["wam6", "wam7", "puma560"])
+@pytest.mark.parametrize("point", ["flange", "wrist-center", 2])
+def test_compiled_one_configuration_jacobian_is_the_jacobian(name, point):
+    """``compiled_jacobian`` (one configuration, for tracking and the iterative IK) equals the
+    batched Jacobian for every kind of reference point, and refuses a wrong shape."""
+    from dhkin.jacobian import compiled_jacobian
+
+    robot = dhkin.load_robot(name)
+    jac = compiled_jacobian(robot, point)
+    for q in np.random.default_rng(4).uniform(-np.pi, np.pi, (5, robot.n)):
+        assert np.allclose(jac(q), jacobian(robot, q, point=point), atol=1e-12)
+    with pytest.raises(ValueError, match="expected"):
+        jac(np.zeros(robot.n + 1))

@@ -35,9 +35,8 @@ import dhkin
 from dhkin import ik
 from dhkin import redundancy as rd
 from dhkin.book import trajectories
-from dhkin.jacobian import jacobian_hessian
+from dhkin.jacobian import compiled_jacobian, jacobian_hessian
 from dhkin.measures import manipulability, manipulability_gradient
-from dhkin.redundancy import iterative
 
 WAM7 = dhkin.load_robot("wam7")
 PUMA = dhkin.load_robot("puma560")
@@ -366,17 +365,17 @@ def test_numeric_ik_converges_from_a_nearby_start(method):
 
 
 def test_numeric_ik_kinematics_are_cached_per_table():
-    """The compiled single-configuration kinematics of numeric_ik, on a prismatic arm too
-    (the Stanford arm: the compiled walk handles sliding joints)."""
+    """The compiled single-configuration Jacobian of numeric_ik, on a prismatic arm too
+    (the Stanford arm: the compiled walk handles sliding joints), is built once per arm."""
     arm = dhkin.load_robot(str(Path(__file__).resolve().parent / "data" / "arms" /
                                "stanford.yaml"))
     q = np.array([0.3, -0.4, 0.5, 0.2, 0.6, -0.1])
     result = rd.numeric_ik(arm, arm.fk(q), q + 0.05)
     assert result.converged
-    size = iterative._single_kinematics.cache_size()
+    size = compiled_jacobian.cache_size()
     again = dhkin.load_robot(arm.path)                 # the same table: no new entry
     assert rd.numeric_ik(again, again.fk(q), q + 0.05).converged
-    assert iterative._single_kinematics.cache_size() == size
+    assert compiled_jacobian.cache_size() == size
 
 
 def test_numeric_ik_reports_failure():

@@ -32,16 +32,19 @@ dependency; see ``dhkin._kernels``), smaller ones to chunked numpy; both walk th
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import sympy as sp
 
 from . import _kernels
 from .kinematics import chain_walk, forward_kinematics, frames_symbolic
+from .model.cache import per_table
 from .model.dh import DHTable, reference_point
 
 __all__ = ["jacobian", "reference_position", "jacobian_numpy", "jacobian_compiled",
-           "finite_difference_jacobian", "jacobian_symbolic", "jacobian_hessian",
-           "COMPILED_THRESHOLD"]
+           "compiled_jacobian", "finite_difference_jacobian", "jacobian_symbolic",
+           "jacobian_hessian", "COMPILED_THRESHOLD"]
 
 #: Batches at least this large use the compiled loop.
 COMPILED_THRESHOLD = 4096
@@ -118,6 +121,42 @@ def jacobian_compiled(table: DHTable, q: np.ndarray, point: str | int = "flange"
                            table.chain.frame_after_x, base, ref.frame,
                            np.ascontiguousarray(ref.offset), ref.moving, out)
     return out
+
+
+@per_table()
+def compiled_jacobian(table: DHTable, point: str | int = "flange"
+                      ) -> Callable[[np.ndarray], np.ndarray]:
+    """A compiled one-configuration Jacobian ``q (n,) -> J (6, n)`` (rad, or m for prismatic
+    joints; rows ``[v; omega]`` in the base frame) for the reference point ``point``.
+
+    The loop of :func:`jacobian_compiled` with the reference point and the chain's constants
+    resolved once, for code that takes one configuration at a time (tracking a path, the
+    iterative IK): there the batched :func:`jacobian` spends its time on setting up numpy
+    arrays, not on arithmetic. Equal to :func:`jacobian` to rounding.
+
+    >>> from dhkin import load_robot
+    >>> ur5 = load_robot("ur5")
+    >>> q = np.array([0.1, -0.4, 0.9, 0.2, -0.3, 0.5])
+    >>> bool(np.allclose(compiled_jacobian(ur5)(q), jacobian(ur5, q), atol=1e-12))
+    True
+    """
+    ref = reference_point(table, point)
+    offset = np.ascontiguousarray(ref.offset, dtype=float)
+    angle, shift, prismatic, direction, x_length, x_cos, x_sin, base, _ = (
+        table.chain.kernel_arguments())
+    after_x = table.chain.frame_after_x
+    n = table.n
+
+    def jac(q) -> np.ndarray:
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        if q.shape != (n,):
+            raise ValueError(f"expected {n} joint values, got shape {q.shape}")
+        out = np.empty((1, 6, n))
+        _kernels.jacobian_loop(q[None], angle, shift, prismatic, direction, x_length, x_cos,
+                               x_sin, after_x, base, ref.frame, offset, ref.moving, out)
+        return out[0]
+
+    return jac
 
 
 def jacobian(table: DHTable, q, point: str | int = "flange", method: str = "auto") -> np.ndarray:

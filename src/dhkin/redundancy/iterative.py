@@ -7,20 +7,18 @@ One solution per start, if it converges: the pose error ``e = [p_d - p; theta u]
 :func:`dhkin.spatial.pose_deviation` (the closed form's own check) against
 :data:`dhkin.tolerances.NUMERIC_IK`. One configuration at a time, so forward kinematics and
 the Jacobian are the compiled single-configuration ones (:func:`dhkin.kinematics.compiled_fk`,
-``jacobian(..., method="compiled")``), built once per arm.
+:func:`dhkin.jacobian.compiled_jacobian`).
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..jacobian import jacobian
+from ..jacobian import compiled_jacobian
 from ..kinematics import compiled_fk
-from ..model.cache import per_table
 from ..robot import Robot
 from ..spatial import pose_deviation, pose_error
 from ..tolerances import NUMERIC_IK
@@ -41,17 +39,6 @@ class NumericIKResult:
     position_error: float
     rotation_error: float
     seconds: float
-
-
-@per_table()
-def _single_kinematics(robot: Robot) -> tuple[Callable, Callable]:
-    """Compiled one-configuration ``fk(q)`` (4, 4) and ``jacobian(q)`` (6, n) of ``robot``,
-    cached per arm by :func:`dhkin.model.cache.per_table`."""
-
-    def jac(q):
-        return jacobian(robot, q[None], method="compiled")[0]
-
-    return compiled_fk(robot), jac
 
 
 def _damped_options(method: str, options: dict, error, damping_error: float) -> dict:
@@ -85,7 +72,7 @@ def numeric_ik(robot: Robot, pose, q0=None, method: str = "pinv", tol: float = N
     started = time.perf_counter()
     pose = np.asarray(pose, dtype=float)
     q = np.zeros(robot.n) if q0 is None else robot.check_q(q0).astype(float).copy()
-    fk, jacobian_at = _single_kinematics(robot)
+    fk, jacobian_at = compiled_fk(robot), compiled_jacobian(robot)
     iterations = 0
     while True:
         current = fk(q)

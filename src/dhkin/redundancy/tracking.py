@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..jacobian import compiled_jacobian
+from ..kinematics import compiled_fk
 from ..measures import manipulability
 from ..robot import Robot
 from ..spatial import pose_error
@@ -114,9 +116,12 @@ def track(robot: Robot, poses, q0, dt: float = 0.01, method: str = "pinv",
     ``0.5 / dt``), ``J^#`` by ``method`` (:data:`dhkin.redundancy.METHODS`) and ``z`` the
     secondary objective (:data:`dhkin.redundancy.SECONDARY`, scaled by ``k0``; None for
     none). ``options`` go to :func:`dhkin.redundancy.joint_rates` (weights, damping,
-    epsilon, lambda_max).
+    epsilon, lambda_max). One sample at a time, so the pose and the Jacobian are the compiled
+    one-configuration ones (:func:`dhkin.kinematics.compiled_fk`,
+    :func:`dhkin.jacobian.compiled_jacobian`).
     """
     poses = _check_poses(poses, dt)
+    fk, jacobian_at = compiled_fk(robot), compiled_jacobian(robot)
     gain = 0.5 / dt if gain is None else float(gain)
     count = poses.shape[0]
     q = robot.check_q(q0).astype(float).copy()
@@ -129,10 +134,10 @@ def track(robot: Robot, poses, q0, dt: float = 0.01, method: str = "pinv",
         feedforward[:-1] = pose_error(poses[:-1], poses[1:]) / dt
     for k in range(count):
         path[k] = q
-        jac = robot.jacobian(q)
+        jac = jacobian_at(q)
         sigma_min[k] = task_sigma_min(np.linalg.svd(jac, compute_uv=False), jac.shape[0])
         manip[k] = manipulability(jac)
-        error = pose_error(robot.fk(q), poses[k])
+        error = pose_error(fk(q), poses[k])
         pos_err[k] = np.linalg.norm(error[:3])
         rot_err[k] = np.linalg.norm(error[3:])
         if k == count - 1:
