@@ -12,6 +12,12 @@ The grammar, in order of increasing precedence::
     unary  := ("+" | "-") unary | power
     power  := atom ("**" unary)?              # right-associative, as in Python
     atom   := NUMBER | "pi" | "sqrt" "(" expr ")" | "(" expr ")"
+    value  := expr ["deg"]                    # "deg": the whole value is in degrees
+
+``deg`` may only end the value, and only where the caller allows degrees
+(``parse_expression(text, degrees=True)``, the angle fields of robot files): it multiplies
+the whole expression by ``pi/180``, exactly, so ``"90 deg"`` is ``pi/2`` and
+``"45 + 45 deg"`` is ``pi/2`` too.
 
 Decimal numbers become exact rationals (``0.43`` is ``43/100``). Limits keep every answer
 instant, even for hostile input: at most 200 characters, 20 levels of nesting, exponents
@@ -22,6 +28,8 @@ that are rationals with numerator and denominator at most 64, and exact rational
 sqrt(12181)/200
 >>> parse_expression("-pi/2")
 -pi/2
+>>> parse_expression("-170 deg", degrees=True)
+-17*pi/18
 """
 
 from __future__ import annotations
@@ -69,11 +77,21 @@ def exact_number(text: str) -> sp.Rational:
     return sp.Rational(text)
 
 
+#: The unit word that may end an angle: the value is in degrees.
+DEGREES = "deg"
+
+
 class _Parser:
-    def __init__(self, text: str):
+    def __init__(self, text: str, degrees: bool = False):
         self.tokens = self._tokenize(text)
         self.position = 0
         self.depth = 0
+        self.in_degrees = bool(self.tokens) and self.tokens[-1] == ("name", DEGREES)
+        if self.in_degrees:
+            if not degrees:
+                raise ExpressionError(f"'{DEGREES}' (degrees) is allowed only for an angle, "
+                                      "not for a length (metres)")
+            self.tokens.pop()
 
     @staticmethod
     def _tokenize(text: str) -> list[tuple[str, str]]:
@@ -113,7 +131,7 @@ class _Parser:
         value = self.expr()
         if self.peek() is not None:
             raise ExpressionError(f"unexpected {self.peek()[1]!r}")
-        return value
+        return value * sp.pi / 180 if self.in_degrees else value
 
     def expr(self) -> sp.Expr:
         value = self.term()
@@ -182,6 +200,9 @@ class _Parser:
                 self.depth -= 1
                 self.take(")")
                 return sp.sqrt(argument)
+            if text == DEGREES:
+                raise ExpressionError(f"'{DEGREES}' may only end the value, once (e.g. "
+                                      "'-170 deg')")
             raise ExpressionError(f"unknown name {text!r} (allowed: pi, sqrt)")
         if text == "(":
             self.nested()
@@ -192,13 +213,16 @@ class _Parser:
         raise ExpressionError(f"unexpected {text!r}")
 
 
-def parse_expression(text: str) -> sp.Expr:
+def parse_expression(text: str, degrees: bool = False) -> sp.Expr:
     """Parse an exact expression string to a finite real sympy number.
 
     Parameters
     ----------
     text : str
-        Numbers, ``+ - * / **``, parentheses, ``pi`` and ``sqrt``.
+        Numbers, ``+ - * / **``, parentheses, ``pi`` and ``sqrt``; with ``degrees``, a
+        final ``deg`` (the whole value in degrees, converted exactly to radians).
+    degrees : bool
+        Whether the value is an angle that may be written in degrees.
 
     Returns
     -------
@@ -216,7 +240,7 @@ def parse_expression(text: str) -> sp.Expr:
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"the expression is longer than {MAX_LENGTH} characters")
     try:
-        value = _Parser(text).parse()
+        value = _Parser(text, degrees).parse()
     except ExpressionError:
         raise
     except (ArithmeticError, ValueError, TypeError, RecursionError, MemoryError) as error:

@@ -38,6 +38,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import sympy as sp
 import yaml
 
@@ -46,12 +47,20 @@ from .expr import ExpressionError, exact_number, parse_expression
 from .files import InputFileError, read_bounded
 
 __all__ = ["RobotFileError", "MAX_FILE_BYTES", "MAX_JOINTS", "MAX_NESTING", "INPUT_ERRORS",
-           "read_robot_file", "table_from_dict", "shipped_robots", "robots_folder"]
+           "MAX_DIMENSION", "MAX_ANGLE", "SEE_REFERENCE", "read_robot_file", "table_from_dict", "shipped_robots", "robots_folder"]
 
 #: The largest robot file read (bytes).
 MAX_FILE_BYTES = 1 << 20
 #: The most joints a robot file may list.
 MAX_JOINTS = 64
+#: The largest length (metres) in a robot file: a value beyond it is a typo or an attack,
+#: and would make the numeric analysis meaningless (rows that look identically zero).
+MAX_DIMENSION = 1e6
+#: The largest angle (radians) in a robot file, 4 pi: limits of 170 meant as degrees would
+#: be 9740 degrees. Angles in degrees are written ``"170 deg"``.
+MAX_ANGLE = 4 * math.pi
+#: Where the robot-file format is documented; robot-file errors about a value point to it.
+SEE_REFERENCE = "see 'Robot files' in the book's Reference"
 
 #: The exceptions that a bad robot description can raise while it is checked and built
 #: (sympy's errors from the grammar's exact arithmetic are ValueErrors, TypeErrors or
@@ -159,35 +168,56 @@ def _read_yaml(text: str, where: str) -> Any:
         raise RobotFileError(f"invalid YAML ({reason})", where) from None
 
 
-def _value(raw: Any, where: str, joint: int | None, name: str) -> sp.Expr:
-    """An exact finite real from a YAML number or an expression string."""
+def _value(raw: Any, where: str, joint: int | None, name: str, unit: str) -> sp.Expr:
+    """An exact finite real from a YAML number or an expression string, in ``unit``
+    (``"m"``: within :data:`MAX_DIMENSION`; ``"rad"``: within :data:`MAX_ANGLE`, and the
+    degree form allowed)."""
+    if isinstance(raw, np.generic) and not isinstance(raw, np.bool_):  # from Python callers
+        raw = raw.item()
     if isinstance(raw, _TooLarge):
         raise RobotFileError(f"the number {raw[:12]}... ({len(raw)} digits) is too large",
                              where, joint, name)
-    if isinstance(raw, bool):
+    if isinstance(raw, (bool, np.bool_)):
         raise RobotFileError(f"expected a number or expression, got a boolean ({raw})",
                              where, joint, name)
     if isinstance(raw, int):
         if abs(raw) > 10 ** 12:
-            raise RobotFileError(f"the number {raw:.3e} is too large", where, joint, name)
-        return sp.Integer(raw)
-    if isinstance(raw, float):
+            digits = int(abs(raw).bit_length() * math.log10(2)) + 1
+            raise RobotFileError(f"the integer of about {digits} digits is too large",
+                                 where, joint, name)
+        value = sp.Integer(raw)
+    elif isinstance(raw, float):
         if not math.isfinite(raw):
             raise RobotFileError(f"expected a finite real number, got {raw}", where, joint, name)
+        _check_range(raw, where, joint, name, unit)
         try:
-            return exact_number(repr(raw))
+            value = exact_number(repr(raw))
         except ExpressionError as error:
             raise RobotFileError(f"the number {raw!r} cannot be used: {error}", where, joint,
                                  name) from None
-    if isinstance(raw, str):
+    elif isinstance(raw, str):
         try:
-            return parse_expression(raw)
+            value = parse_expression(raw, degrees=unit == "rad")
         except ExpressionError as error:
             shown = raw if len(raw) <= 40 else raw[:37] + "..."
             raise RobotFileError(f"{shown!r} is not an allowed expression: {error}",
                                  where, joint, name) from None
-    kind = "nothing" if raw is None else type(raw).__name__
-    raise RobotFileError(f"expected a number or expression, got {kind}", where, joint, name)
+    else:
+        kind = "nothing" if raw is None else type(raw).__name__
+        raise RobotFileError(f"expected a number or expression, got {kind}", where, joint, name)
+    _check_range(float(value), where, joint, name, unit)
+    return value
+
+
+def _check_range(number: float, where: str, joint: int | None, name: str, unit: str) -> None:
+    """A :class:`RobotFileError` when ``number`` is beyond the range of a ``unit`` value."""
+    if unit == "m" and abs(number) > MAX_DIMENSION:
+        raise RobotFileError(f"{number:.6g} m is beyond the range of a robot dimension "
+                             f"(|x| <= {MAX_DIMENSION:g} m; {SEE_REFERENCE})", where, joint, name)
+    if unit == "rad" and abs(number) > MAX_ANGLE:
+        raise RobotFileError(f"{number:.6g} rad is beyond +-4 pi: angles are radians, or "
+                             f"degrees written as '{number:g} deg' ({SEE_REFERENCE})",
+                             where, joint, name)
 
 
 def _check_fields(mapping: dict, allowed, required, where, joint, context) -> None:
@@ -219,7 +249,8 @@ def _transform(raw, where, name) -> sp.Matrix:
         values = raw.get(key, [0, 0, 0])
         if not isinstance(values, list) or len(values) != 3:
             raise RobotFileError(f"'{key}' must be a list of three values", where, None, name)
-        parts[key] = [_value(v, where, None, f"{name}.{key}") for v in values]
+        unit = "m" if key == "xyz" else "rad"
+        parts[key] = [_value(v, where, None, f"{name}.{key}", unit) for v in values]
     return rpy_transform(parts["xyz"], parts["rpy"])
 
 
@@ -240,15 +271,17 @@ def _joint(raw, k: int, where: str) -> Joint:
     for key in ("a", "alpha", constant, "limits"):
         if key not in raw:
             raise RobotFileError("missing required field", where, k, key)
-    values = {key: _value(raw[key], where, k, key) for key in ("a", "alpha", constant)}
-    offset = _value(raw.get("offset", 0), where, k, "offset")
+    units = {"a": "m", "alpha": "rad", "d": "m", "theta": "rad"}
+    values = {key: _value(raw[key], where, k, key, units[key])
+              for key in ("a", "alpha", constant)}
+    offset = _value(raw.get("offset", 0), where, k, "offset", units[variable])
     flip = raw.get("flip", False)
     if type(flip) is not bool:
         raise RobotFileError(f"expected true or false, got {flip!r}", where, k, "flip")
     limits = raw["limits"]
     if not isinstance(limits, list) or len(limits) != 2:
         raise RobotFileError("expected [lower, upper]", where, k, "limits")
-    lower, upper = (_value(v, where, k, "limits") for v in limits)
+    lower, upper = (_value(v, where, k, "limits", units[variable]) for v in limits)
     if not float(lower) < float(upper):
         raise RobotFileError(f"lower limit {float(lower):.6g} is not below upper limit "
                              f"{float(upper):.6g}", where, k, "limits")
@@ -257,7 +290,23 @@ def _joint(raw, k: int, where: str) -> Joint:
 
 
 def table_from_dict(data: Any, where: str = "<robot>") -> DHTable:
-    """Check a parsed robot description (a dict, as from YAML) and build its :class:`DHTable`."""
+    """Check a parsed robot description (a dict, as from YAML) and build its :class:`DHTable`.
+
+    Raises :class:`RobotFileError` (one line) for every problem; the errors of
+    :data:`INPUT_ERRORS` that slip past the checks become one too (a safety net).
+    """
+    try:
+        return _table(data, where)
+    except RobotFileError:
+        raise
+    except INPUT_ERRORS as error:  # a bad description must never end in a traceback
+        reason = " ".join(str(error).split())[:100]
+        raise RobotFileError(f"cannot use this robot description ({type(error).__name__}: "
+                             f"{reason})", where) from None
+
+
+def _table(data: Any, where: str) -> DHTable:
+    """:func:`table_from_dict` without the safety net."""
     if not isinstance(data, dict):
         kind = "nothing" if data is None else type(data).__name__
         raise RobotFileError(f"expected a mapping at the top level, got {kind}", where)
@@ -340,11 +389,4 @@ def read_robot_file(path_or_name: str | Path) -> DHTable:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
         raise RobotFileError("not UTF-8 text", where) from None
-    try:
-        return table_from_dict(_read_yaml(text, where), where)
-    except RobotFileError:
-        raise
-    except INPUT_ERRORS as error:  # a safety net: a bad file must never end in a traceback
-        reason = " ".join(str(error).split())[:100]
-        raise RobotFileError(f"cannot use this robot description ({type(error).__name__}: "
-                             f"{reason})", where) from None
+    return table_from_dict(_read_yaml(text, where), where)
