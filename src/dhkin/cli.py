@@ -8,6 +8,8 @@ lengths. See ``dhkin --help``.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import json
 import os
 import sys
@@ -25,7 +27,7 @@ from .model.paths import MAX_PATH_BYTES, read_path
 from .robot import Robot, RobotFileError, load_robot, shipped_robots
 from .singularities import analyse, report_text, symbolic_text
 from .singularities.proximity import distance, path_distances
-from .tolerances import SNAP
+from .tolerances import JOINT_LIMIT, SNAP
 
 __all__ = ["main", "build_parser", "HANDLERS", "EXAMPLES", "CONVENTIONS_HELP",
            "MAX_POSE_BYTES"]
@@ -69,12 +71,39 @@ def _angles(robot: Robot, degrees: list[float] | None) -> np.ndarray:
     for k, joint in enumerate(robot.joints):
         if not joint.revolute:  # prismatic joint values are metres, not degrees
             q[k] = degrees[k]
+    _warn_outside_limits(robot, q)
     return q
+
+
+def _warn_outside_limits(robot: Robot, q: np.ndarray) -> None:
+    """One warning line on stderr per joint of ``q`` (n,) outside its limits as written
+    (not wrapped by turns; up to :data:`dhkin.tolerances.JOINT_LIMIT`)."""
+    for k, joint in enumerate(robot.joints):
+        lower, upper = robot.limits[k]
+        if lower - JOINT_LIMIT <= q[k] <= upper + JOINT_LIMIT:
+            continue
+        unit, scale = ("deg", 180 / np.pi) if joint.revolute else ("m", 1.0)
+        print(f"dhkin: warning: --at {robot.joint_names[k]} = {_number(q[k] * scale, 4)} "
+              f"{unit} is outside its limits {lower * scale:.1f} .. {upper * scale:.1f} "
+              f"{unit}", file=sys.stderr)
+
+
+#: Numbers at least this large (by absolute value) are printed in scientific form.
+_SCIENTIFIC = 1e6
+
+
+def _number(value: float, digits: int, sign: str = "") -> str:
+    """``value`` with ``digits`` decimals, or in scientific form when it is large (a 1e308
+    translation would otherwise print 309 digits); ``sign=" "`` leaves room for a minus."""
+    value = float(value)
+    if abs(value) >= _SCIENTIFIC and np.isfinite(value):
+        return f"{value:{sign}.{digits}e}"
+    return f"{round(value, digits) + 0.0:{sign}.{digits}f}"
 
 
 def _matrix_text(matrix: np.ndarray, row_names: list[str] | None = None,
                  column_names: list[str] | None = None) -> str:
-    cells = [[f"{round(float(v), 6) + 0.0: .6f}" for v in row] for row in matrix]
+    cells = [[_number(v, 6, " ") for v in row] for row in matrix]
     width = max(len(c) for row in cells for c in row)
     lines = []
     if column_names:
@@ -100,12 +129,19 @@ def _show(robot: Robot, args) -> int:
               "offset", "limits [deg]"]
     rows = [[str(r.number), r.type, r.a, r.alpha, r.d, r.theta, r.offset, r.limits]
             for r in dh_rows(robot, text)]
+    flipped = [joint.flip for joint in robot.joints]
+    if any(flipped):  # the column only for arms that have a flipped joint
+        header.append("flip")
+        rows = [row + ["flip" if flip else ""] for row, flip in zip(rows, flipped, strict=True)]
     widths = [max(len(r[c]) for r in rows + [header]) for c in range(len(header))]
     print()
     print("  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
     print("  ".join("-" * w for w in widths))
     for r in rows:
-        print("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)))
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip())
+    if any(flipped):
+        print("\n(flip: the joint turns or slides the other way, theta = -q + offset or "
+              "d = -q + offset)")
     if robot.convention == "modified":
         print("\n(modified DH: the row of joint i holds a_{i-1} and alpha_{i-1})")
     if robot.tool != sp.eye(4):
@@ -212,7 +248,7 @@ def _ik_target(robot: Robot, args) -> tuple[np.ndarray, np.ndarray | None]:
         return robot.fk(q), q
     try:
         text = read_bounded(args.pose, MAX_POSE_BYTES).decode("utf-8")
-        data = json.loads(text)
+        data = json.loads(text, parse_int=float)  # a 400-digit integer becomes inf
     except InputFileError as error:
         raise ValueError(f"--pose {args.pose}: {error.reason}") from None
     except UnicodeDecodeError:
@@ -222,15 +258,17 @@ def _ik_target(robot: Robot, args) -> tuple[np.ndarray, np.ndarray | None]:
         raise ValueError(f"--pose {args.pose}: not valid JSON{where}") from None
     if isinstance(data, dict):  # also accept the output of `dhkin fk --json`
         data = data.get("transform", data.get("pose"))
-    try:
-        pose = np.array(data, dtype=float)
-    except (TypeError, ValueError):
-        pose = None
-    if pose is None or pose.shape != (4, 4):
+    numbers = (isinstance(data, list) and len(data) == 4
+               and all(isinstance(row, list) and len(row) == 4 for row in data)
+               and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                       for row in data for v in row))
+    pose = np.array(data, dtype=float) if numbers else None
+    if pose is None:
         raise ValueError(f"--pose {args.pose}: expected a 4x4 matrix of numbers in JSON "
                          "(a list of 4 rows, metres), or {\"transform\": [[...]]}")
     if not np.all(np.isfinite(pose)):
-        raise ValueError(f"--pose {args.pose}: the matrix contains a non-finite number")
+        raise ValueError(f"--pose {args.pose}: the matrix contains a number that is not "
+                         "finite or too large for a float")
     return pose, None
 
 
@@ -294,13 +332,14 @@ def _ik(robot: Robot, args) -> int:
     print("target T (flange in the base frame, metres):")
     print(_matrix_text(pose))
     if lock:
-        print("locked: " + ", ".join(f"{robot.joint_names[k - 1]} = {np.degrees(v):.4f} deg"
+        print("locked: " + ", ".join(f"{robot.joint_names[k - 1]} = "
+                                     f"{_number(np.degrees(v), 4)} deg"
                                      for k, v in sorted(lock.items())))
     if swivel is not None:
         origin = " (that of --target-of)" if swivel_from_target else ""
-        print(f"swivel angle: {np.degrees(swivel):.4f} deg{origin}")
+        print(f"swivel angle: {_number(np.degrees(swivel), 4)} deg{origin}")
     if len(result):
-        cells = [[f"{v:.4f}" + ("*" if result.violations[i, j] else "")
+        cells = [[_number(v, 4) + ("*" if result.violations[i, j] else "")
                   for j, v in enumerate(row)] for i, row in enumerate(degrees)]
         header = ["#"] + [f"{name} [deg]" for name in robot.joint_names]
         rows = [[str(i + 1)] + row for i, row in enumerate(cells)]
@@ -431,13 +470,16 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``dhkin`` console script; returns the exit status.
 
     ``argv`` are the arguments after ``dhkin`` (default: ``sys.argv[1:]``). Results go to
-    stdout; errors are one line on stderr with status 2 (a bad robot file, bad angles, a
-    bad option), 130 after Ctrl-C.
+    stdout (written once the command is done); errors are one line on stderr with status 2
+    (a bad robot file, bad angles, a bad option), 1 when the output cannot be written (a
+    full disk; a broken pipe ends quietly with 0), 130 after Ctrl-C.
     """
     args = build_parser().parse_args(argv)
+    output = io.StringIO()  # written at the end, where a failed write is caught
     try:
-        robot = load_robot(args.robot)
-        return HANDLERS[args.command](robot, args)
+        with contextlib.redirect_stdout(output):
+            robot = load_robot(args.robot)
+            status = HANDLERS[args.command](robot, args)
     except RobotFileError as error:
         print(str(error), file=sys.stderr)
         return 2
@@ -447,9 +489,33 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("dhkin: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:  # the reader went away (dhkin ... | head): stop quietly
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return _write(output.getvalue(), args.command, status)
+
+
+def _write(text: str, command: str, status: int) -> int:
+    """Write a command's output to stdout: ``status``, 0 when the reader went away (a broken
+    pipe, ``dhkin ... | head``), 1 with one line on stderr for any other write error (a
+    full disk, ``> /dev/full``)."""
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # the reader went away: stop quietly
+        _drop_stdout()
         return 0
+    except OSError as error:
+        _drop_stdout()
+        print(f"dhkin {command}: error: cannot write the output "
+              f"({error.strerror or error})", file=sys.stderr)
+        return 1
+    return status
+
+
+def _drop_stdout() -> None:
+    """Point stdout at the null device, so that the interpreter's last flush cannot fail."""
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError, io.UnsupportedOperation):  # not a real file (a test's capture)
+        pass
 
 
 if __name__ == "__main__":  # pragma: no cover

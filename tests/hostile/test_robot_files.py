@@ -39,6 +39,10 @@ def refused(data) -> dhkin.RobotFileError:
     return caught.value
 
 
+def short(value) -> str:
+    return repr(value)[:16]
+
+
 # every malformed number: one RobotFileError naming the joint and the field
 HUGE_OR_ODD = [10 ** 400, -10 ** 400, 2 ** 70, 1e308, -1e308, 1e300, 1.0e-101, float("nan"),
                float("inf"), "1e75*1e75", "10**400", "1e999", "(10**60)**2", "1e7",
@@ -46,13 +50,13 @@ HUGE_OR_ODD = [10 ** 400, -10 ** 400, 2 ** 70, 1e308, -1e308, 1e300, 1.0e-101, f
 
 
 @pytest.mark.parametrize("field", ["a", "d", "alpha", "offset"])
-@pytest.mark.parametrize("value", HUGE_OR_ODD, ids=lambda v: repr(v)[:16])
+@pytest.mark.parametrize("value", HUGE_OR_ODD, ids=short)
 def test_malformed_numbers_name_joint_and_field(field, value):
     error = refused(arm(0, **{field: value}) if field != "d" else arm(0, d=value))
     assert error.joint == 1 and error.field == field
 
 
-@pytest.mark.parametrize("value", [10 ** 400, 1e308, "1e75*1e75", 2e6, float("nan")], ids=lambda v: repr(v)[:16])
+@pytest.mark.parametrize("value", [10 ** 400, 1e308, "1e75*1e75", 2e6, float("nan")], ids=short)
 def test_tool_and_base_numbers_are_checked(value):
     for part in ("tool", "base"):
         data = copy.deepcopy(ARM)

@@ -47,7 +47,8 @@ from .expr import ExpressionError, exact_number, parse_expression
 from .files import InputFileError, read_bounded
 
 __all__ = ["RobotFileError", "MAX_FILE_BYTES", "MAX_JOINTS", "MAX_NESTING", "INPUT_ERRORS",
-           "MAX_DIMENSION", "MAX_ANGLE", "SEE_REFERENCE", "read_robot_file", "table_from_dict", "shipped_robots", "robots_folder"]
+           "MAX_DIMENSION", "MAX_ANGLE", "SEE_REFERENCE", "read_robot_file", "table_from_dict",
+           "shipped_robots", "robots_folder"]
 
 #: The largest robot file read (bytes).
 MAX_FILE_BYTES = 1 << 20
@@ -349,6 +350,20 @@ def shipped_robots() -> list[str]:
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
 
 
+def _kind(path: Path, shown: str) -> str | None:
+    """``"file"``, ``"folder"``, ``"other"`` or None (nothing there) for ``path``; a name
+    that cannot be a file name (too long, a NUL byte) is a :class:`RobotFileError`."""
+    try:
+        if not path.exists():
+            return None
+        return "folder" if path.is_dir() else "file" if path.is_file() else "other"
+    except ValueError:  # an embedded NUL byte
+        raise RobotFileError("not a valid file name (it contains a NUL byte)", shown) from None
+    except OSError as error:  # e.g. ENAMETOOLONG
+        raise RobotFileError(f"not a usable file name ({error.strerror or error})",
+                             shown) from None
+
+
 def read_robot_file(path_or_name: str | Path) -> DHTable:
     """Read a robot file, or a shipped robot by bare name (``"our"``, ``"wam7"``, ...).
 
@@ -359,20 +374,22 @@ def read_robot_file(path_or_name: str | Path) -> DHTable:
     6
     """
     text_path = str(path_or_name)
+    shown = text_path if len(text_path) <= 80 else text_path[:77] + "..."  # for messages
     is_name = (isinstance(path_or_name, str) and "/" not in text_path and "\\" not in text_path
-               and not text_path.endswith((".yaml", ".yml")) and not Path(text_path).exists())
+               and not text_path.endswith((".yaml", ".yml"))
+               and _kind(Path(text_path), shown) is None)
     if is_name:
         candidate = robots_folder() / f"{text_path}.yaml"
-        if not candidate.is_file():
+        if _kind(candidate, shown) != "file":
             known = ", ".join(shipped_robots()) or "none"
             raise RobotFileError(f"no such robot file or shipped robot (shipped: {known})",
-                                 text_path)
+                                 shown)
         where = f"robots/{text_path}.yaml"
         raw = candidate.read_bytes()
     else:
-        where = text_path
+        where = shown
         path = Path(text_path)
-        if path.is_dir():
+        if _kind(path, shown) == "folder":
             raise RobotFileError("is a folder, not a robot file", where)
         try:
             size = path.stat().st_size
