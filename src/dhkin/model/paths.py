@@ -28,14 +28,14 @@ class PathFileError(ValueError):
 def read_path(path: str, n: int, limit: int = MAX_PATH_BYTES) -> np.ndarray:
     """The configurations of a CSV path file, (N, n) in **degrees** as written.
 
-    One configuration per row, ``n`` numbers; a first row that is not numbers is a header
-    and skipped; rows are counted from 0 after the header. Raises :class:`PathFileError`
+    One configuration per row, ``n`` numbers separated by commas; a first row with no
+    number and some letter is a header and skipped; a UTF-8 byte-order mark is ignored; rows are counted from 0 after the header. Raises :class:`PathFileError`
     (one line naming the file, the row and the problem) for a file that is missing, larger
     than ``limit`` bytes, not UTF-8, not CSV of numbers, has the wrong number of columns,
     NaN or inf, or no rows.
     """
     try:
-        text = read_bounded(path, limit).decode("utf-8")
+        text = read_bounded(path, limit).decode("utf-8-sig")  # a byte-order mark is dropped
     except InputFileError as error:
         raise PathFileError(f"{path}: {error.reason}") from None
     except UnicodeDecodeError:
@@ -46,8 +46,8 @@ def read_path(path: str, n: int, limit: int = MAX_PATH_BYTES) -> np.ndarray:
                 if r and any(c.strip() for c in r)]
     except csv.Error as error:
         raise PathFileError(f"{path}: not CSV ({error})") from None
-    if rows and not any(_is_number(c) for c in rows[0][1]):
-        rows = rows[1:]  # a header: no cell of the first row is a number
+    if rows and _is_header(rows[0][1]):
+        rows = rows[1:]
     if not rows:
         raise PathFileError(f"{path}: no configurations (one row of {n} joint angles in "
                             "degrees per configuration)")
@@ -55,8 +55,10 @@ def read_path(path: str, n: int, limit: int = MAX_PATH_BYTES) -> np.ndarray:
     for i, (line, row) in enumerate(rows):
         where = f"{path}: row {i} (line {line})"
         if len(row) != n:
-            raise PathFileError(f"{where}: {len(row)} columns, expected {n} (one joint angle "
-                                "in degrees per column)")
+            other = next((s for s in ";\t|" if any(s in c for c in row)), None)
+            hint = f"; columns are separated by commas, this row has {other!r}" if other else ""
+            raise PathFileError(f"{where}: {len(row)} column{'s' * (len(row) != 1)}, expected "
+                                f"{n} (one joint angle in degrees per column{hint})")
         bad = [c for c in row if not _is_number(c)]
         if bad:
             raise PathFileError(f"{where}: {bad[0].strip()!r} is not a number")
@@ -64,6 +66,13 @@ def read_path(path: str, n: int, limit: int = MAX_PATH_BYTES) -> np.ndarray:
         if not np.all(np.isfinite(values[i])):
             raise PathFileError(f"{where}: NaN or infinite value")
     return values
+
+
+def _is_header(row: list[str]) -> bool:
+    """Whether a first row is a header: no cell is a number and some cell has a letter (so
+    that ``0;0;0``, a row with the wrong separator, is reported as a row)."""
+    return (not any(_is_number(c) for c in row)
+            and any(ch.isalpha() for c in row for ch in c))
 
 
 def _is_number(text: str) -> bool:
