@@ -29,7 +29,8 @@ def read_path(path: str, n: int, limit: int = MAX_PATH_BYTES) -> np.ndarray:
     """The configurations of a CSV path file, (N, n) in **degrees** as written.
 
     One configuration per row, ``n`` numbers separated by commas; a first row with no
-    number and some letter is a header and skipped; a UTF-8 byte-order mark is ignored; rows are counted from 0 after the header. Raises :class:`PathFileError`
+    number and some letter is a header and skipped; a UTF-8 byte-order mark is ignored;
+    rows are counted from 0 after the header. Raises :class:`PathFileError`
     (one line naming the file, the row and the problem) for a file that is missing, larger
     than ``limit`` bytes, not UTF-8, not CSV of numbers, has the wrong number of columns,
     NaN or inf, or no rows.
