@@ -19,18 +19,57 @@ from .model.dh import DHTable
 from .spatial import shift_reference_point, sign_normalised
 from .tolerances import PSEUDOINVERSE_CUTOFF, RELATIVE_RANK
 
-__all__ = ["singular_values", "smallest_singular_value", "condition_number",
+__all__ = ["checked_q", "singular_values", "smallest_singular_value", "condition_number",
            "manipulability", "manipulability_gradient", "velocity_ellipsoid", "lost_motion"]
+
+
+def checked_q(robot: DHTable, q, argument: str = "q") -> np.ndarray:
+    """Joint values ``q`` of ``robot`` as a float array of shape ``(..., n)`` (radians,
+    metres for prismatic joints) whose entries are all finite.
+
+    Raises one ValueError that names ``argument``: for text or objects that are not numbers,
+    a wrong shape (with the shape), or NaN/inf (with the row, for two or more dimensions,
+    and the joint).
+
+    >>> from dhkin import load_robot
+    >>> checked_q(load_robot("planar2r"), [[0, 1], [0, float("nan")]], "path")
+    Traceback (most recent call last):
+    ...
+    ValueError: path row 1, joint 2 (theta2) is nan: joint values must be finite (not NaN or inf)
+    """
+    try:
+        values = np.asarray(q, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{argument} must be an array of numbers (joint values), got "
+                         f"{type(q).__name__}") from None
+    try:
+        values = robot.check_q(values)
+    except ValueError as error:
+        raise ValueError(f"{argument}: {error}") from None
+    bad = np.argwhere(~np.isfinite(values))
+    if len(bad):
+        index = tuple(int(i) for i in bad[0])
+        row = "" if values.ndim == 1 else \
+            f" row {index[0] if values.ndim == 2 else index[:-1]},"
+        joint = index[-1]
+        raise ValueError(f"{argument}{row} joint {joint + 1} ({robot.joint_names[joint]}) is "
+                         f"{values[index]}: joint values must be finite (not NaN or inf)")
+    return values
 
 
 def _jacobians(robot_or_jacobian, q=None, point="flange") -> np.ndarray:
     if isinstance(robot_or_jacobian, DHTable):
         if q is None:
             raise ValueError("give joint values q (radians) with a robot")
-        return jacobian(robot_or_jacobian, q, point=point)
-    jac = np.asarray(robot_or_jacobian, dtype=float)
+        return jacobian(robot_or_jacobian, checked_q(robot_or_jacobian, q), point=point)
+    try:
+        jac = np.asarray(robot_or_jacobian, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError("expected Jacobians: arrays of numbers of shape (..., 6, n)") from None
     if jac.ndim < 2 or jac.shape[-2] != 6:
         raise ValueError(f"expected Jacobians of shape (..., 6, n), got {jac.shape}")
+    if not np.all(np.isfinite(jac)):
+        raise ValueError(f"a Jacobian (shape {jac.shape}) contains NaN or inf")
     return jac
 
 
@@ -79,7 +118,7 @@ def velocity_ellipsoid(jacobian, part: str = "linear") -> tuple[np.ndarray, np.n
     shape ``(..., 3, 3)`` with the unit axis ``k`` in column ``k``. A radius of zero is a
     direction the tool cannot move in: the singular direction.
     """
-    jac = np.asarray(jacobian, dtype=float)
+    jac = _jacobians(jacobian)
     rows = {"linear": slice(0, 3), "angular": slice(3, 6)}[part]
     u, sigma, _ = np.linalg.svd(jac[..., rows, :])
     radii = np.zeros(sigma.shape[:-1] + (3,))
@@ -109,7 +148,7 @@ def lost_motion(robot: DHTable, q, point="flange") -> dict:
     >>> info["rank"], bool(info["sigma"][-1] < 1e-12)
     (5, True)
     """
-    q = robot.check_q(q)
+    q = checked_q(robot, q)
     if q.ndim != 1:
         raise ValueError(f"lost_motion takes one configuration of shape ({robot.n},)")
     target = reference_position(robot, q, point)
@@ -128,7 +167,7 @@ def manipulability_gradient(robot: DHTable, q, jac=None) -> np.ndarray:
     row rank (w > 0). Move along ``+grad w`` to get away from singularities. ``jac`` may
     pass J at ``q`` when it is already known.
     """
-    q = robot.check_q(q)
+    q = checked_q(robot, q)
     jac = jacobian(robot, q) if jac is None else np.asarray(jac, dtype=float)
     w = float(manipulability(jac))
     hess = jacobian_hessian(robot, q, jac)

@@ -47,7 +47,8 @@ def rigidity(poses):  # pragma: no cover - compiled
 
 
 def check_poses(poses) -> np.ndarray:
-    """Poses as a contiguous (N, 4, 4) float array (a copy), rigid, or ValueError.
+    """Poses as a contiguous (N, 4, 4) float array (a copy), rigid, or ValueError (naming
+    the first pose with NaN or inf). N may be 0.
 
     Rotation parts further than :data:`dhkin.tolerances.IK_RIGID` from orthonormal are
     refused; those within it (and further than ``IK_ORTHONORMAL``) are re-orthonormalised
@@ -62,9 +63,13 @@ def check_poses(poses) -> np.ndarray:
         poses = poses[None]
     if poses.ndim != 3 or poses.shape[1:] != (4, 4):
         raise ValueError(f"expected poses of shape (N, 4, 4), got {poses.shape}")
+    if len(poses) == 0:  # an empty batch is valid
+        return np.ascontiguousarray(poses)
+    finite = np.isfinite(poses).all(axis=(1, 2))
+    if not finite.all():
+        raise ValueError(f"pose {int(np.argmin(finite))} (of {len(poses)}) contains NaN or "
+                         "inf")
     bottom, deviation, det = rigidity(poses)
-    if not np.isfinite(bottom + deviation + det):
-        raise ValueError("a pose contains a non-finite number")
     if bottom > ZERO:
         raise ValueError(f"not a rigid transform: the last row must be [0, 0, 0, 1] "
                          f"(off by {bottom:.3g})")

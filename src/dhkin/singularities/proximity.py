@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..kinematics import joint_axes
-from ..measures import smallest_singular_value
+from ..measures import checked_q, smallest_singular_value
 from ..model.cache import per_table
 from ..robot import Robot
 from ..spatial import wrap_to_pi
@@ -55,6 +55,18 @@ from .nearest import nearest
 __all__ = ["Measure", "FactorDistance", "DistanceResult", "PathFactorDistance",
            "PathDistanceResult", "DistanceModel", "distance_model", "distance",
            "path_distances"]
+
+
+def _configurations(robot: Robot, q, argument: str) -> np.ndarray:
+    """``q`` checked (:func:`dhkin.measures.checked_q`: numbers, shape (..., n), finite); a
+    ``"path"`` must also be (N, n) with at least one row. One ValueError naming ``argument``."""
+    q = checked_q(robot, q, argument)
+    if argument == "path" and q.ndim != 2:
+        raise ValueError(f"path must have shape (N, {robot.n}), one configuration per row; "
+                         f"got shape {q.shape}")
+    if argument == "path" and len(q) == 0:
+        raise ValueError(f"path has no rows (shape {q.shape})")
+    return q
 
 
 def _json(value):
@@ -271,8 +283,8 @@ def distance(robot: Robot, q, check: bool = True) -> DistanceResult:
     >>> round(float(wrist.measure.value), 9), wrist.measure.unit
     (20.0, 'deg')
     """
+    q = _configurations(robot, q, "q")
     model = distance_model(robot)
-    q = robot.check_q(q)
     lead = q.shape[:-1]
     flat = q.reshape(-1, robot.n)
     axes = joint_axes(robot, flat)
@@ -292,7 +304,7 @@ def path_distances(robot: Robot, path) -> PathDistanceResult:
     >>> wrist.closest_row, round(wrist.closest_deg, 9), wrist.profile_deg.round(9).tolist()
     (1, 2.0, [20.0, 2.0])
     """
-    path = robot.check_q(path)
+    path = _configurations(robot, path, "path")
     result = distance(robot, path, check=False)
     model = distance_model(robot)
     entries = []
