@@ -27,6 +27,7 @@ parts:
   - caption: Reference
     chapters:
       - file: book/reference/cli
+      - file: book/reference/robot-file
       - file: book/reference/api
         sections:
           - file: book/reference/dhkin

@@ -10,6 +10,8 @@ finite and within :data:`dhkin.model.robotfile.MAX_DIMENSION` metres; angles wit
 from __future__ import annotations
 
 import copy
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -123,3 +125,17 @@ def test_robot_file_errors_from_files_name_the_joint(tmp_path, capsys):
         out, err = capsys.readouterr()
         assert out == "" and err.count("\n") == 1
         assert "joint 1: field 'a'" in err, err
+
+
+def test_the_reference_page_example_loads(tmp_path):
+    """The example of book/reference/robot-file.md is a valid robot file, as documented."""
+    page = Path(__file__).resolve().parents[2] / "book" / "reference" / "robot-file.md"
+    example = re.search(r"```yaml\n(.*?)```", page.read_text(), re.S).group(1)
+    path = tmp_path / "example.yaml"
+    path.write_text(example)
+    robot = dhkin.load_robot(path)
+    assert robot.n == 4 and robot.joints[0].alpha == sp.pi / 2 and robot.joints[3].flip
+    assert not robot.joints[2].revolute and robot.base[0, 0] == -1
+    for field in ("name", "source", "description", "convention", "joints", "tool", "base",
+                  "type", "alpha", "theta", "offset", "flip", "limits", "xyz", "rpy"):
+        assert f"`{field}`" in page.read_text(), field

@@ -18,8 +18,12 @@ enters the table with a minus sign, ``theta = -q + offset`` (revolute) or
 ``d = -q + offset`` (prismatic), as some published tables write it (e.g. Kinova's Jaco).
 Limits are always limits of ``q``.
 
-Units: lengths in metres, angles in radians. A value is a plain number or an exact
-expression string (see :mod:`dhkin.model.expr`); decimals become exact rationals. The DH
+Units: lengths in metres, angles in radians, or in degrees written ``"170 deg"`` (exact:
+``"90 deg"`` is ``pi/2``). A value is a plain number or an exact expression string (see
+:mod:`dhkin.model.expr`); decimals become exact rationals. Every value is finite; lengths
+are within :data:`MAX_DIMENSION` and angles within :data:`MAX_ANGLE` (4 pi: limits of
+``[-170, 170]`` meant as degrees are refused, suggesting ``-170 deg``). Every field is
+documented on the book's Reference page "Robot files" (``book/reference/robot-file.md``). The DH
 conventions are stated in :mod:`dhkin.model.dh`. ``tool`` and ``base`` are fixed
 transforms ``Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll)`` with ``rpy = [roll, pitch, yaw]``.
 
@@ -228,8 +232,8 @@ def _check_fields(mapping: dict, allowed, required, where, joint, context) -> No
         if key not in allowed:
             close = difflib.get_close_matches(key, allowed, n=1)
             hint = f" (did you mean '{close[0]}'?)" if close else ""
-            raise RobotFileError(f"unknown {context}field{hint}; allowed: {', '.join(allowed)}",
-                                 where, joint, key)
+            raise RobotFileError(f"unknown {context}field{hint}; allowed: {', '.join(allowed)} "
+                                 f"({SEE_REFERENCE})", where, joint, key)
     for key in required:
         if key not in mapping:
             raise RobotFileError("missing required field", where, joint, key)
