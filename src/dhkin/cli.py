@@ -267,8 +267,8 @@ def _ik_target(robot: Robot, args) -> tuple[np.ndarray, np.ndarray | None]:
         raise ValueError(f"--pose {args.pose}: expected a 4x4 matrix of numbers in JSON "
                          "(a list of 4 rows, metres), or {\"transform\": [[...]]}")
     if not np.all(np.isfinite(pose)):
-        raise ValueError(f"--pose {args.pose}: the matrix contains a number that is not "
-                         "finite or too large for a float")
+        raise ValueError(f"--pose {args.pose}: the matrix contains a non-finite number "
+                         "(NaN, inf, or too large for a float)")
     return pose, None
 
 

@@ -138,3 +138,41 @@ def test_limits_degrees_column_is_finite_for_every_shipped_arm(capsys):
             if line[:1].isdigit() and ".." in line:
                 low = float(line.split("..")[0].split()[-1])
                 assert math.isfinite(low) and abs(low) <= 720
+
+
+BAD_OPTIONS = [
+    ["ik", "puma560"],
+    ["ik", "puma560", "--target-of", "0", "0"],
+    ["ik", "puma560", "--target-of", "nan", "0", "0", "0", "0", "0"],
+    ["ik", "puma560", "--target-of", "1e999", "0", "0", "0", "0", "0"],
+    ["ik", "wam7", "--target-of", "0", "0", "0", "0", "0", "0", "0", "--lock", "x"],
+    ["ik", "wam7", "--target-of", "0", "0", "0", "0", "0", "0", "0", "--lock", "9=0"],
+    ["ik", "wam7", "--target-of", "0", "0", "0", "0", "0", "0", "0", "--lock", "3=nan"],
+    ["ik", "wam7", "--target-of", "0", "0", "0", "0", "0", "0", "0", "--lock", "3=0",
+     "--lock", "3=1"],
+    ["ik", "wam7", "--target-of", "0", "0", "0", "0", "0", "0", "0", "--swivel", "inf"],
+    ["ik", "puma560", "--target-of", "0", "0", "0", "0", "0", "0", "--pose", "p.json"],
+    ["jacobian", "planar2r", "--at", "0", "0", "--point", "elbow"],
+    ["jacobian", "planar2r", "--at", "0", "0", "--point", "99"],
+    ["jacobian", "planar2r", "--at", "0", "0", "--symbolic"],
+    ["distance", "planar2r"],
+    ["distance", "planar2r", "--at", "0", "0", "--path", "p.csv"],
+    ["singularities", "planar2r", "--point", "elbow"],
+    ["fk", "planar2r", "--at", "0", "0", "--bogus"],
+    ["bogus", "planar2r"],
+    [],
+]
+
+
+@pytest.mark.parametrize("argv", BAD_OPTIONS, ids=" ".join)
+def test_bad_options_are_one_line(capsys, argv):
+    refused(capsys, *argv)
+
+
+def test_huge_pose_prints_in_scientific_form(tmp_path, capsys):
+    """Item 11: a pose with a 1e308 translation printed a 309-digit number in the table."""
+    path = tmp_path / "pose.json"
+    path.write_text("[[1,0,0,1e308],[0,1,0,0],[0,0,1,0],[0,0,0,1]]")
+    code, out, err = run(capsys, "ik", "puma560", "--pose", str(path))
+    assert code == 0 and "1.000000e+308" in out and "no solution" in out
+    assert max(len(line) for line in out.splitlines()) < 120

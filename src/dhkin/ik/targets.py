@@ -67,8 +67,8 @@ def check_poses(poses) -> np.ndarray:
         return np.ascontiguousarray(poses)
     finite = np.isfinite(poses).all(axis=(1, 2))
     if not finite.all():
-        raise ValueError(f"pose {int(np.argmin(finite))} (of {len(poses)}) contains NaN or "
-                         "inf")
+        raise ValueError(f"pose {int(np.argmin(finite))} (of {len(poses)}) contains a "
+                         "non-finite number (NaN or inf)")
     bottom, deviation, det = rigidity(poses)
     if bottom > ZERO:
         raise ValueError(f"not a rigid transform: the last row must be [0, 0, 0, 1] "
