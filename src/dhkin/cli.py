@@ -42,13 +42,13 @@ conventions:
   DH variants   each robot file says 'standard' (Spong/Siciliano: A_i = Rz(theta_i) Tz(d_i)
                 Tx(a_i) Rx(alpha_i), joint i turns about z_{i-1}) or 'modified' (Craig:
                 A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i), joint i turns about z_i).
-  units         angles on the command line (--at) are degrees; robot files use radians and
-                metres; transforms are printed in metres.
+  units         angles on the command line (--at) are degrees; robot files use radians (or
+                degrees written '170 deg') and metres; transforms are printed in metres.
   Jacobian      6 x n, rows [vx, vy, vz, wx, wy, wz]: the linear velocity of the reference
                 point (m/s per rad/s) then the angular velocity (rad/s per rad/s), both in
                 the base frame; column i belongs to joint i.
 """ + textwrap.fill(f"a shipped name ({', '.join(shipped_robots())}) or a path to a robot "
-                   "file (YAML).", width=92, initial_indent="  ROBOT         ",
+                   "file (YAML; every field: 'Robot files' in the book's Reference).", width=92, initial_indent="  ROBOT         ",
                    subsequent_indent=" " * 16) + "\n"
 
 
@@ -135,7 +135,7 @@ def _show(robot: Robot, args) -> int:
         rows = [row + ["flip" if flip else ""] for row, flip in zip(rows, flipped, strict=True)]
     widths = [max(len(r[c]) for r in rows + [header]) for c in range(len(header))]
     print()
-    print("  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
+    print("  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)).rstrip())
     print("  ".join("-" * w for w in widths))
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip())
