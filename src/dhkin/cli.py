@@ -48,8 +48,8 @@ conventions:
                 point (m/s per rad/s) then the angular velocity (rad/s per rad/s), both in
                 the base frame; column i belongs to joint i.
 """ + textwrap.fill(f"a shipped name ({', '.join(shipped_robots())}) or a path to a robot "
-                   "file (YAML; every field: 'Robot files' in the book's Reference).", width=92, initial_indent="  ROBOT         ",
-                   subsequent_indent=" " * 16) + "\n"
+                   "file (YAML; every field: 'Robot files' in the book's Reference).",
+                   width=92, initial_indent="  ROBOT         ", subsequent_indent=" " * 16) + "\n"
 
 
 class _Parser(argparse.ArgumentParser):
