@@ -71,7 +71,8 @@ def exact_number(text: str) -> sp.Rational:
     """The exact rational of a decimal literal such as ``"0.43"`` or ``"1e-3"``."""
     mantissa, _, exponent = text.lower().partition("e")
     if exponent and abs(int(exponent)) > MAX_DIGITS // 2:
-        raise ExpressionError(f"the exponent of {text!r} is too large")
+        hint = " (a tiny value is written 0)" if int(exponent) < 0 else ""
+        raise ExpressionError(f"the exponent of {text!r} is beyond +-{MAX_DIGITS // 2}{hint}")
     if len(mantissa) > MAX_DIGITS // 2:
         raise ExpressionError(f"{text!r} has too many digits")
     return sp.Rational(text)
