@@ -283,8 +283,8 @@ def distance(robot: Robot, q, check: bool = True) -> DistanceResult:
     >>> round(float(wrist.measure.value), 9), wrist.measure.unit
     (20.0, 'deg')
     """
-    q = _configurations(robot, q, "q")
     model = distance_model(robot)
+    q = _configurations(robot, q, "q")
     lead = q.shape[:-1]
     flat = q.reshape(-1, robot.n)
     axes = joint_axes(robot, flat)
