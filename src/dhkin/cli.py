@@ -24,11 +24,16 @@ from .model.files import InputFileError, read_bounded
 from .model.paths import MAX_PATH_BYTES, read_path
 from .robot import Robot, RobotFileError, load_robot, shipped_robots
 from .singularities import analyse, report_text, symbolic_text
+from .singularities.budget import AnalysisTimeout, checked_time_limit
+from .singularities.numeric import numeric_text
 from .singularities.proximity import distance, path_distances
 from .tolerances import SNAP
 
 __all__ = ["main", "build_parser", "HANDLERS", "EXAMPLES", "CONVENTIONS_HELP",
-           "MAX_POSE_BYTES"]
+           "MAX_POSE_BYTES", "DEFAULT_TIME_LIMIT"]
+
+#: The default ``--time-limit`` of ``dhkin singularities``, seconds.
+DEFAULT_TIME_LIMIT = 120.0
 
 #: Largest pose file (JSON) the CLI reads, in bytes; a 4x4 matrix needs well under 1 KiB.
 MAX_POSE_BYTES = 1 << 16
@@ -151,16 +156,28 @@ def _jacobian(robot: Robot, args) -> int:
 
 def _singularities(robot: Robot, args) -> int:
     started = time.perf_counter()
+    terminal = sys.stderr.isatty()
 
-    def progress(message: str) -> None:
-        if time.perf_counter() - started > 1.0:
+    def progress(message: str) -> None:  # --progress: all; a terminal: once over 1 s
+        if args.progress or (terminal and time.perf_counter() - started > 1.0):
             print(f"... {message}", file=sys.stderr, flush=True)
 
     parameters = "symbolic" if args.symbolic_parameters else "numeric"
-    result = analyse(robot, point=args.point, progress=progress, task=args.task,
-                     exact_floats=args.exact_floats, parameters=parameters)
+    if args.numeric and args.symbolic_parameters:
+        raise ValueError("--numeric and --symbolic-parameters do not go together: the "
+                         "DH-symbol form is part of the exact analysis")
+    try:
+        result = analyse(robot, point=args.point, progress=progress, task=args.task,
+                         exact_floats=args.exact_floats, parameters=parameters,
+                         time_limit=args.time_limit,
+                         method="numeric" if args.numeric else "exact")
+    except AnalysisTimeout as error:
+        print(f"dhkin singularities: error: {robot.name}: {error}", file=sys.stderr)
+        return 2
     if args.json:
         print(json.dumps(result.to_json()))
+    elif args.numeric:
+        print(numeric_text(result))
     else:
         print(report_text(result) + (symbolic_text(result) if result.symbolic else ""))
     return 0
@@ -323,6 +340,14 @@ def _ik(robot: Robot, args) -> int:
     return 0
 
 
+def _seconds(text: str) -> float:
+    """A ``--time-limit`` value: seconds > 0 (``inf``: no limit)."""
+    try:
+        return checked_time_limit(text) or float("inf")
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
 def _point(text: str) -> str | int:
     """A ``--point`` value, read by the package's one parser of point names."""
     try:
@@ -335,6 +360,34 @@ def _add_at(parser) -> None:
     """The ``--at DEG ...`` option (joint angles, degrees) of ``parser`` (or of a group)."""
     parser.add_argument("--at", nargs="+", type=float, metavar="DEG",
                         help="joint angles, degrees")
+
+
+def _singularities_options(p) -> None:
+    """The options of ``dhkin singularities``."""
+    snap = str(SNAP).replace("e-0", "e-")  # 1e-9, as people write it
+    p.add_argument("--point", choices=["flange", "wrist-center"], default="flange",
+                   help="reference point for J (det J is the same for both when the arm has "
+                        "a spherical wrist; wrist-center shows the block decoupling)")
+    p.add_argument("--symbolic-parameters", action="store_true",
+                   help="also give det J in DH symbols (a2, d5, ...; s3, c23 abbreviations)")
+    p.add_argument("--task", metavar="ROWS",
+                   help="rows of J to analyse: vx,vy,vz,wx,wy,wz, position, orientation "
+                        "(comma-separated; default: the rows that are not identically zero)")
+    p.add_argument("--exact-floats", action="store_true",
+                   help="keep float constants as written (default: snap values within a "
+                        f"relative {snap} of pi/2, sqrt(2)/2, 0, ... and say so in the notes)")
+    p.add_argument("--numeric", action="store_true",
+                   help="sampled analysis, no exact factoring: singular configurations found "
+                        "by descents of sigma_min from seeded random starts, grouped and "
+                        "classed by the SVD (fast; a singular set may be missed)")
+    p.add_argument("--time-limit", type=_seconds, default=DEFAULT_TIME_LIMIT, metavar="SECONDS",
+                   help=f"stop after SECONDS with one line saying how far it got (default "
+                        f"{DEFAULT_TIME_LIMIT:g}; inf: no limit)")
+    p.add_argument("--progress", action="store_true",
+                   help="print each step (stage; minor k of m at most twice a second) on "
+                        "stderr (default: only when stderr is a terminal, once a run takes "
+                        "over 1 s)")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -369,19 +422,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--symbolic", action="store_true", help="exact J in theta1..thetan")
     p.add_argument("--json", action="store_true", help='print {"jacobian": [[...6xn...]]}')
     p = command("singularities", "exact factored det J, singularity classes, verified")
-    snap = str(SNAP).replace("e-0", "e-")  # 1e-9, as people write it
-    p.add_argument("--point", choices=["flange", "wrist-center"], default="flange",
-                   help="reference point for J (det J is the same for both when the arm has "
-                        "a spherical wrist; wrist-center shows the block decoupling)")
-    p.add_argument("--symbolic-parameters", action="store_true",
-                   help="also give det J in DH symbols (a2, d5, ...; s3, c23 abbreviations)")
-    p.add_argument("--task", metavar="ROWS",
-                   help="rows of J to analyse: vx,vy,vz,wx,wy,wz, position, orientation "
-                        "(comma-separated; default: the rows that are not identically zero)")
-    p.add_argument("--exact-floats", action="store_true",
-                   help="keep float constants as written (default: snap values within a "
-                        f"relative {snap} of pi/2, sqrt(2)/2, 0, ... and say so in the notes)")
-    p.add_argument("--json", action="store_true", help="machine-readable output")
+    _singularities_options(p)
     p = command("distance", "distance from joint angles (or a path) to each singularity, "
                             "in joint degrees")
     where = p.add_mutually_exclusive_group(required=True)

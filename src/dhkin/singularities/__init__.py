@@ -28,7 +28,10 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 * :mod:`~dhkin.singularities.redundant`: the 7-joint case, in named steps.
 * :mod:`~dhkin.singularities.parameters`: det J in DH symbols (``a2``, ``d5``, ...), for
   ``analyse(robot, parameters="symbolic")``.
-* :mod:`~dhkin.singularities.analysis`: :func:`analyse`, the pipeline.
+* :mod:`~dhkin.singularities.numeric`: the sampled singular sets
+  (``analyse(robot, method="numeric")``), without exact factoring.
+* :mod:`~dhkin.singularities.analysis`: :func:`analyse`, the pipeline, within the time
+  limit and progress messages of :mod:`~dhkin.singularities.budget`.
 * :mod:`~dhkin.singularities.report`: :func:`report_text` and :func:`symbolic_text`.
 * :mod:`~dhkin.singularities.proximity`: :func:`distance` (joint degrees from ``q`` to each
   singularity) and :func:`path_distances`, over :mod:`~dhkin.singularities.geometry` (the
@@ -42,8 +45,10 @@ layers below the package: :mod:`dhkin.model`, :mod:`dhkin.spatial`,
 """
 
 from .analysis import analyse
+from .budget import AnalysisTimeout
 from .classify import KINDS
 from .exact import jacobian_in_frame
+from .numeric import NumericAnalysis, SampledSet
 from .proximity import DistanceResult, PathDistanceResult, distance, path_distances
 from .report import report_text, symbolic_text
 from .result import (
@@ -69,6 +74,9 @@ __all__ = [
     "SearchSummary",
     "jacobian_in_frame",
     "analyse",
+    "AnalysisTimeout",
+    "NumericAnalysis",
+    "SampledSet",
     "report_text",
     "symbolic_text",
     "SymbolicParameters",

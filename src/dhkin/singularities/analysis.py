@@ -28,6 +28,7 @@ reproducible.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -39,10 +40,12 @@ from ..model.dh import point_name
 from ..model.snap import snapped_table
 from ..robot import Robot
 from ..tolerances import SINGULAR_VALUE, TASK_ROW_ZERO
+from .budget import Budget
 from .classify import generic_wrist_pairs
 from .exact import TASK_ROWS, ExactConstants, canonical_form, exact_determinant, task_rows
 from .factored import NormalisedFactor, determinant_pieces, factored_determinant
 from .naming import factor_symbols, name_factor, one_variable_solutions
+from .numeric import NumericAnalysis, sampled_singularities
 from .parameters import PARAMETER_MODES, with_symbolic_parameters
 from .redundant import analyse_redundant
 from .result import Factor, SingularityAnalysis
@@ -50,10 +53,18 @@ from .solve import FactorSolver, Sampler
 from .trigpoly import TrigVariables
 from .verify import verify
 
-__all__ = ["analyse", "default_task", "analysis_setup", "AnalysisSetup", "ANALYSED_POINTS"]
+__all__ = ["analyse", "default_task", "analysis_setup", "AnalysisSetup", "ANALYSED_POINTS",
+           "METHODS", "MAX_MINORS"]
+
+#: The methods of :func:`analyse`: exact factoring, or sampled singular configurations.
+METHODS = ("exact", "numeric")
 
 #: The reference points :func:`analyse` names in its result.
 ANALYSED_POINTS = ("flange", "wrist-center")
+
+#: The most maximal minors the exact analysis takes on (the 6x6 minors of 12 joints: 924);
+#: a task matrix with more is refused at once, pointing to ``method="numeric"``.
+MAX_MINORS = 1000
 
 #: How many points of a zero set in several variables are sampled to name and check it.
 ZERO_SET_SAMPLES = 6
@@ -112,6 +123,18 @@ def _check_task(robot: Robot, rows: tuple[int, ...], seed: int) -> None:
             f"task {','.join(TASK_ROWS[r] for r in rows)} is wider than {robot.name} can "
             f"reach: its {len(rows)} rows have rank {rank} at every configuration "
             f"({robot.n} joint{'s' if robot.n != 1 else ''}; rows that can move: {reach})")
+
+
+def _check_size(start: AnalysisSetup) -> None:
+    """One-line ValueError when the task matrix has more than :data:`MAX_MINORS` maximal
+    minors: the exact analysis could not finish."""
+    rows, joints = len(start.rows), start.robot.n
+    count = math.comb(max(rows, joints), min(rows, joints))
+    if count > MAX_MINORS:
+        raise ValueError(
+            f"{start.robot.name}: the {rows} x {joints} task matrix has {count} maximal minors, "
+            f"more than the exact analysis takes on ({MAX_MINORS}); try the sampled analysis "
+            "--numeric, or a task with as many rows as joints")
 
 
 def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
@@ -189,11 +212,12 @@ def _named_factor(robot: Robot, factor: NormalisedFactor, variables: TrigVariabl
 
 def _named_factors(robot: Robot, blocks, factors: tuple[NormalisedFactor, ...],
                    variables: TrigVariables, sampler: Sampler,
-                   progress) -> tuple[list[Factor], float]:
+                   budget: Budget) -> tuple[list[Factor], float]:
     """Every factor named, block by block (``blocks``: the names of the determinants, None
     for det J whole; the generic parallel axes drawn once per block); and the seconds of
     numeric work."""
     named, seconds = [], 0.0
+    budget.stage("solving and naming the factors")
     for name in blocks:
         block = name.replace("det_", "") if name else None
         generic_pairs = generic_wrist_pairs(robot, sampler.random_configuration())
@@ -201,13 +225,11 @@ def _named_factors(robot: Robot, blocks, factors: tuple[NormalisedFactor, ...],
             one, spent = _named_factor(robot, factor, variables, sampler, generic_pairs)
             named.append(one)
             seconds += spent
-            if progress:
-                progress(f"factor {sp.sstr(one.expression)}: {one.kind}")
+            budget.tick(len(named), len(factors), one.kind)
     return named, seconds
 
 
-def _square_analysis(start: AnalysisSetup, progress, seed: int,
-                     started: float) -> SingularityAnalysis:
+def _square_analysis(start: AnalysisSetup, budget: Budget, seed: int) -> SingularityAnalysis:
     """:func:`analyse` for as many task rows as joints: det J factored (in blocks for a
     spherical wrist), each factor named and verified."""
     robot, rows, notes = start.robot, start.rows, list(start.notes)
@@ -218,20 +240,21 @@ def _square_analysis(start: AnalysisSetup, progress, seed: int,
         notes.append("the last three axes meet at the wrist centre (origin of frame "
                      f"{robot.wrist_center_frame}); with it as reference point J12 = 0 "
                      "exactly, so det J = det J11 * det J22")
+    budget.stage("the block determinants" if decoupled else "the determinant")
     pieces = determinant_pieces(robot, rows, variables, constants, decoupled)
-    determinants = {name: exact_determinant(m, as_poly=True) for name, m in pieces.items()}
-    if progress:
-        progress("block determinants computed" if decoupled else "determinant computed")
+    determinants = {name: exact_determinant(m, as_poly=True, check=budget.check)
+                    for name, m in pieces.items()}
+    budget.stage("factoring")
     factored = factored_determinant(determinants, variables, constants,
                                     lambda p: canonical_form(p, variables, constants))
     factors, check_seconds = _named_factors(robot, tuple(determinants), factored.factors,
-                                            variables, sampler, progress)
+                                            variables, sampler, budget)
     constant = sp.radsimp(sp.simplify(factored.constant))
     determinant = sp.Mul(constant, *[f.expression ** f.multiplicity for f in factors])
     if constant != 1:
         factors.insert(0, Factor(expression=constant, variables=(), kind="other",
                                  description="constant factor: never zero"))
-    total = time.perf_counter() - started
+    total = budget.seconds
     return SingularityAnalysis(robot=robot, point=start.point, determinant=determinant,
                                constant=constant, factors=factors, blocks=factored.blocks,
                                decoupled=decoupled, notes=notes, seconds=total,
@@ -241,8 +264,11 @@ def _square_analysis(start: AnalysisSetup, progress, seed: int,
 
 def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None] | None = None,
             seed: int = 0, task: str | list | tuple | None = None,
-            exact_floats: bool = False, parameters: str = "numeric") -> SingularityAnalysis:
-    """Exact factored determinant of the task rows of J (or their maximal minors), verified.
+            exact_floats: bool = False, parameters: str = "numeric",
+            time_limit: float | None = None,
+            method: str = "exact") -> SingularityAnalysis | NumericAnalysis:
+    """Exact factored determinant of the task rows of J (or their maximal minors), verified;
+    or, with ``method="numeric"``, the sampled singular configurations.
 
     Parameters
     ----------
@@ -253,7 +279,9 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
         :mod:`dhkin.singularities.exact`); for an arm with a spherical wrist the wrist
         centre is used for the block decoupling either way.
     progress : callable, optional
-        Called with a short message after each step (the CLI prints those after 1 s).
+        Called with a short message at each step and, in the long loops, with "k of m" at
+        most every :data:`~dhkin.singularities.budget.TICK_SECONDS` (the CLI prints those
+        after 1 s).
     seed : int
         Seed for the random joint values used in the numeric checks.
     task : str or list of str, optional
@@ -271,6 +299,16 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
         "symbolic" adds the determinant in DH symbols (``a2``, ``d5``, ...) as ``symbolic``
         (:func:`dhkin.singularities.parameters.symbolic_parameters`), computed after the
         numeric analysis and checked against it.
+    time_limit : float, optional
+        Seconds (> 0; None or ``inf``: no limit). When reached,
+        :class:`~dhkin.singularities.budget.AnalysisTimeout` (a ``TimeoutError``) says
+        which step was running and how far it got (:mod:`dhkin.singularities.budget`).
+    method : "exact" or "numeric"
+        "numeric": no exact factoring; the singular configurations found by descents of the
+        smallest singular value from seeded random starts, grouped and classed by the SVD
+        (:func:`dhkin.singularities.numeric.sampled_singularities`, a
+        :class:`~dhkin.singularities.numeric.NumericAnalysis`; the sets may be incomplete).
+        ``exact_floats`` and ``parameters`` apply to the exact method only.
 
     >>> from dhkin import load_robot
     >>> result = analyse(load_robot("our"))
@@ -281,11 +319,18 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
     """
     if parameters not in PARAMETER_MODES:
         raise ValueError(f"unknown parameters {parameters!r}: use 'numeric' or 'symbolic'")
-    started = time.perf_counter()
-    start = analysis_setup(robot, point, seed, task, exact_floats)
-    if len(start.rows) != start.robot.n:
-        analysis = analyse_redundant(start.robot, start.point, start.notes, progress, seed,
-                                     started, start.rows)
-    else:
-        analysis = _square_analysis(start, progress, seed, started)
-    return with_symbolic_parameters(analysis, parameters)
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}: use 'exact' or 'numeric'")
+    with Budget(time_limit, progress) as budget:
+        start = analysis_setup(robot, point, seed, task, exact_floats)
+        if method == "numeric":
+            return sampled_singularities(start.robot, start.rows, start.point, seed, budget)
+        _check_size(start)
+        if len(start.rows) != start.robot.n:
+            analysis = analyse_redundant(start.robot, start.point, start.notes, None, seed,
+                                         budget.started, start.rows, budget=budget)
+        else:
+            analysis = _square_analysis(start, budget, seed)
+        if parameters == "symbolic":
+            budget.stage("the determinant in DH symbols")
+        return with_symbolic_parameters(analysis, parameters)

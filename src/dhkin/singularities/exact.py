@@ -49,6 +49,8 @@ factored separately.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import sympy as sp
 
@@ -322,11 +324,13 @@ def wrist_blocks(robot: Robot, variables: TrigVariables,
 # ----- the determinant and its factors -----------------------------------------------------
 
 
-def exact_determinant(matrix: sp.Matrix, as_poly: bool = False) -> sp.Expr | sp.Poly:
+def exact_determinant(matrix: sp.Matrix, as_poly: bool = False,
+                      check: Callable[[], None] | None = None) -> sp.Expr | sp.Poly:
     """The determinant of a square matrix of polynomials, by cofactors over the rationals
     (:func:`~dhkin.singularities.trigpoly.determinant`), as an expression (or, with
     ``as_poly``, as a Poly in the matrix's symbols, which :func:`factor_polynomial` takes
-    without expanding it again; a constant matrix still gives an expression).
+    without expanding it again; a constant matrix still gives an expression). ``check()``
+    is called as the expansion goes (:func:`~dhkin.singularities.trigpoly.maximal_minors`).
 
     >>> c2, s2 = sp.symbols("c2 s2")
     >>> exact_determinant(sp.Matrix([[c2, -s2], [s2, c2]]))
@@ -335,7 +339,7 @@ def exact_determinant(matrix: sp.Matrix, as_poly: bool = False) -> sp.Expr | sp.
     gens = sorted(matrix.free_symbols, key=str)
     if not gens:
         return matrix.det()
-    value = determinant(matrix, gens)
+    value = determinant(matrix, gens, check)
     return value if as_poly else value.as_expr()
 
 
@@ -391,12 +395,15 @@ def _one_angle_split(polynomial: sp.Expr, variables: TrigVariables,
 
 
 def _split_factors(constant: sp.Expr, work: list, variables: TrigVariables,
-                   relations: list[sp.Expr]) -> tuple[sp.Expr, dict[sp.Expr, int]]:
+                   relations: list[sp.Expr],
+                   check: Callable[[], None] | None) -> tuple[sp.Expr, dict[sp.Expr, int]]:
     """Split every factor of ``work`` until none has a one-angle factor left: the constant
     and ``{factor: multiplicity}``."""
     work = list(work)
     done: dict[sp.Expr, int] = {}
     while work:
+        if check:
+            check()
         polynomial, multiplicity = work.pop()
         split, ratio = _one_angle_split(polynomial, variables, relations)
         if split is None:
@@ -437,7 +444,8 @@ def _reproduces(constant, kept, reduced, variables, relations, squares) -> bool:
 
 
 def factor_polynomial(expression: sp.Expr | sp.Poly, variables: TrigVariables,
-                      constants: ExactConstants) -> tuple[sp.Expr, list[tuple[sp.Expr, int]]]:
+                      constants: ExactConstants, check: Callable[[], None] | None = None
+                      ) -> tuple[sp.Expr, list[tuple[sp.Expr, int]]]:
     """Reduce, factor, split off one-angle factors, restore constants.
 
     ``expression`` is an expression or a Poly (as :func:`exact_determinant` gives with
@@ -446,7 +454,8 @@ def factor_polynomial(expression: sp.Expr | sp.Poly, variables: TrigVariables,
     Returns ``(constant, [(factor, multiplicity), ...])`` with each factor a polynomial in
     ``c_k, s_k`` (constants still as symbols) and ``expression`` equal to
     ``constant * prod(factor**multiplicity)`` modulo the circle relations (checked).
-    ``(0, [])`` for an expression that vanishes identically.
+    ``(0, [])`` for an expression that vanishes identically. ``check()`` (optional) is
+    called before each factor is split (it may raise to stop the work).
 
     ``s3 (c2 c3 - s2 s3)`` factors as it stands. The product below, reduced modulo the
     circle, is irreducible as an ordinary polynomial (sympy's ``factor_list`` returns it
@@ -476,7 +485,7 @@ def factor_polynomial(expression: sp.Expr | sp.Poly, variables: TrigVariables,
         if reduced == 0:
             return sp.Integer(0), []
         constant, work = _factor_list(reduced, variables)
-    constant, done = _split_factors(constant, work, variables, relations)
+    constant, done = _split_factors(constant, work, variables, relations, check)
     kept = []
     for polynomial, multiplicity in done.items():
         if not (polynomial.free_symbols - set(constants.values)):

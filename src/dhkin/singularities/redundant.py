@@ -38,7 +38,6 @@ import sympy as sp
 
 from ..robot import Robot
 from ..tolerances import (
-    DESCENT_SINGULAR,
     FACTOR_CONVERGED,
     FACTOR_VANISHING,
     GRADIENT_RANK,
@@ -47,6 +46,7 @@ from ..tolerances import (
     SEARCH_SINGULAR,
     SINGULAR_VALUE,
 )
+from .budget import Budget
 from .classify import classify, generic_wrist_pairs
 from .exact import (
     TASK_ROWS,
@@ -59,6 +59,7 @@ from .exact import (
 from .factored import minor_index_sets
 from .naming import degrees, factor_symbols, name_factor, one_variable_solutions
 from .notation import number_word
+from .numeric import descend
 from .result import Condition, Factor, Minor, SearchSummary, SingularityAnalysis, Survival
 from .solve import FactorSolver, Sampler, common_zero
 from .trigpoly import TrigVariables, maximal_minors
@@ -68,14 +69,8 @@ __all__ = ["analyse_redundant", "RedundantProblem", "FactoredMinors", "SearchOut
            "factored_minors", "common_factors", "covering_conditions", "survival",
            "search_conditions"]
 
-#: The forward-difference step (rad) of the descents of the smallest singular value.
-DESCENT_STEP = 1e-7
-#: The descents stop when their step rate falls below this (a fraction of a Newton step).
-DESCENT_MIN_RATE = 1e-6
 #: How many random starts the numeric search descends from.
 SEARCH_STARTS = 12
-#: Not a tolerance: the floor of the squared gradient's norm a descent step divides by.
-_NO_DIVISION_BY_ZERO = 1e-30
 
 
 @dataclass(frozen=True)
@@ -158,32 +153,9 @@ def _sigma_min(sampler: Sampler, q) -> float:
 
 
 def _search_singular(robot: Robot, sampler: Sampler, starts: int, steps: int = 60):
-    """Local descents of the smallest singular value of the task rows from random starts:
-    ``(q, sigma_min)`` for each start, where each descent ended."""
-    found = []
-    for _ in range(starts):
-        q = sampler.random_configuration()
-        rate = 0.5
-        sigma = _sigma_min(sampler, q)
-        for _ in range(steps):
-            h = DESCENT_STEP
-            # the n forward differences in one batched Jacobian and SVD
-            shifted = q + h * np.eye(robot.n)
-            sigmas = np.linalg.svd(sampler.robot.jacobian(shifted)[:, list(sampler.rows)],
-                                   compute_uv=False)[:, -1]
-            gradient = (sigmas - sigma) / h
-            size = max(np.dot(gradient, gradient), _NO_DIVISION_BY_ZERO)
-            trial = np.clip(q - rate * sigma * gradient / size, sampler.lower, sampler.upper)
-            trial_sigma = _sigma_min(sampler, trial)
-            if trial_sigma < sigma:
-                q, sigma = trial, trial_sigma
-                rate = min(1.0, rate * 1.5)
-            else:
-                rate *= 0.3
-            if sigma < DESCENT_SINGULAR or rate < DESCENT_MIN_RATE:
-                break
-        found.append((q, float(sigma)))
-    return found
+    """Local descents of the smallest singular value of the task rows from random starts
+    (:func:`~dhkin.singularities.numeric.descend`): ``(q, sigma_min)`` for each start."""
+    return [descend(sampler, sampler.random_configuration(), steps) for _ in range(starts)]
 
 
 def _gradients(solvers, q) -> np.ndarray:
@@ -227,13 +199,20 @@ def _minimal_cover(vanishing, values, holders, alive) -> frozenset | None:
 
 
 def factored_minors(problem: RedundantProblem, variables: TrigVariables,
-                    constants: ExactConstants, progress=None) -> FactoredMinors:
+                    constants: ExactConstants, progress=None,
+                    budget: Budget | None = None) -> FactoredMinors:
     """Every maximal minor of the task rows, computed in one cofactor expansion (they share
-    every partial minor) and factored; each factor in canonical form."""
+    every partial minor) and factored; each factor in canonical form. ``budget`` (default:
+    no limit, ``progress`` called at each step) is checked and told "minor k of m"."""
+    budget = Budget(None, progress) if budget is None else budget
     robot, rows = problem.robot, problem.rows
+    budget.stage("the task Jacobian in a middle frame")
     jac = task_jacobian(robot, rows, variables, constants)
     gens = sorted(jac.free_symbols, key=str)
-    shared = maximal_minors(jac if problem.wide else jac.T, gens) if gens else {}
+    budget.stage(f"the {len(problem.index_sets)} maximal minors")
+    shared = (maximal_minors(jac if problem.wide else jac.T, gens, budget.check) if gens
+              else {})
+    budget.stage("factoring the minors")
     minors, holders, polynomials = [], {}, {}
     for k, (kept_rows, kept_columns) in enumerate(problem.index_sets):
         if gens:
@@ -241,7 +220,7 @@ def factored_minors(problem: RedundantProblem, variables: TrigVariables,
             value = shared.get(key, sp.Poly(0, *gens, domain="QQ"))
         else:
             value = exact_determinant(jac.extract(list(kept_rows), list(kept_columns)))
-        c, raw = factor_polynomial(value, variables, constants)
+        c, raw = factor_polynomial(value, variables, constants, budget.check)
         forms = []
         for polynomial, _ in raw:
             form, scale = canonical_form(polynomial, variables, constants)
@@ -249,8 +228,7 @@ def factored_minors(problem: RedundantProblem, variables: TrigVariables,
             holders.setdefault(form, set()).add(k)
             polynomials.setdefault(form, constants.restore(polynomial) / scale)
         minors.append((c, tuple(forms)))
-        if progress:
-            progress(f"minor without {problem.labels[k]} factored")
+        budget.tick(k + 1, len(problem.index_sets), f"without {problem.labels[k]}")
     return FactoredMinors(tuple(minors), {f: frozenset(m) for f, m in holders.items()},
                           polynomials)
 
@@ -307,14 +285,17 @@ def _condition(problem: RedundantProblem, factored: FactoredMinors, ordered, q,
 
 
 def covering_conditions(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
-                        generic_pairs) -> list[Condition]:
+                        generic_pairs, check=None) -> list[Condition]:
     """The sets of two and three factors (not common ones) that divide every minor that is
-    not zero and vanish together somewhere inside the limits; no superset of a set found."""
+    not zero and vanish together somewhere inside the limits; no superset of a set found
+    (``check()``, optional, is called for each set: it may raise to stop)."""
     common, alive = set(factored.common), factored.alive
     candidates = [form for form in factored.holders if form not in common]
     conditions, covering = [], []
     for size in (2, 3):
         for combination in itertools.combinations(candidates, size):
+            if check:
+                check()
             chosen = frozenset(combination)
             if any(c <= chosen for c in covering):
                 continue
@@ -431,13 +412,15 @@ def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
 
 
 def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: int = 0,
-                      started: float | None = None,
-                      rows: tuple[int, ...] | None = None) -> SingularityAnalysis:
+                      started: float | None = None, rows: tuple[int, ...] | None = None,
+                      budget: Budget | None = None) -> SingularityAnalysis:
     """The case of :func:`dhkin.singularities.analyse` where the task matrix (rows ``rows``
     of J, 0..5, default all six) is not square (see the module docstring).
 
     ``notes`` are the notes so far (a sequence of str; the result's notes follow them);
-    ``started`` the ``time.perf_counter()`` at which the analysis began (default: now).
+    ``started`` the ``time.perf_counter()`` at which the analysis began (default: now);
+    ``budget`` the time limit and progress (:class:`~dhkin.singularities.budget.Budget`;
+    default: no limit, ``progress`` told of each step).
     The steps: :func:`factored_minors` (the exact part), :func:`common_factors`,
     :func:`covering_conditions`, :func:`survival`, :func:`search_conditions`.
     """
@@ -445,19 +428,23 @@ def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: i
     problem = RedundantProblem.of(robot, tuple(range(6)) if rows is None else tuple(rows),
                                   seed)
     variables = TrigVariables.of(robot)
-    factored = factored_minors(problem, variables, ExactConstants(), progress)
+    budget = Budget(None, progress) if budget is None else budget
+    factored = factored_minors(problem, variables, ExactConstants(), budget=budget)
     exact_seconds = time.perf_counter() - started
+    budget.stage("solving and naming the factors")
     generic_pairs = generic_wrist_pairs(robot, problem.sampler.random_configuration())
     solvers = {form: FactorSolver(form, robot, variables, factored.polynomials[form])
                for form in factored.holders}
     factors = common_factors(problem, factored, solvers, variables, generic_pairs)
-    exact_conditions = covering_conditions(problem, factored, solvers, generic_pairs)
+    budget.stage("the conditions of two and three factors")
+    exact_conditions = covering_conditions(problem, factored, solvers, generic_pairs,
+                                           budget.check)
+    budget.stage("the locked sub-arms")
     survived = survival(problem, factored, solvers, generic_pairs)
+    budget.stage("the numeric search")
     outcome = search_conditions(problem, factored, solvers, exact_conditions, generic_pairs)
     notes = (list(notes) + _zero_minor_notes(problem, factored)
              + _search_notes(problem, outcome, bool(factors or exact_conditions)))
-    if progress:
-        progress("redundant-arm conditions checked")
     return SingularityAnalysis(
         robot=robot, point=point, determinant=None, constant=sp.Integer(1), factors=factors,
         blocks=None, decoupled=False, notes=notes, seconds=time.perf_counter() - started,

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -414,18 +415,20 @@ def factor_one_angle(expression: sp.Expr, c: sp.Symbol, s: sp.Symbol) -> list[sp
     return [_from_zeros(part, d, c, s) for part, d in groups]
 
 
-def determinant(matrix: sp.Matrix, gens) -> sp.Poly:
-    """Exact determinant of a square matrix of polynomials, as a Poly in ``gens``.
+def determinant(matrix: sp.Matrix, gens, check: Callable[[], None] | None = None) -> sp.Poly:
+    """Exact determinant of a square matrix of polynomials, as a Poly in ``gens``
+    (``check``: see :func:`maximal_minors`).
 
     Cofactor expansion along the rows, keeping every minor of the rows seen so far by its
     set of columns (2^n minors in all): fast for the sparse 6x6 matrices of joint twists.
     """
     size = matrix.shape[0]
     zero = sp.Poly(0, *gens, domain="QQ")
-    return maximal_minors(matrix, gens).get(tuple(range(size)), zero)
+    return maximal_minors(matrix, gens, check).get(tuple(range(size)), zero)
 
 
-def maximal_minors(matrix: sp.Matrix, gens) -> dict[tuple[int, ...], sp.Poly]:
+def maximal_minors(matrix: sp.Matrix, gens,
+                   check: Callable[[], None] | None = None) -> dict[tuple[int, ...], sp.Poly]:
     """Every ``r x r`` minor of an ``r x n`` matrix (``r <= n``) of polynomials, as Polys in
     ``gens``, keyed by its columns (sorted tuple, 0-based); minors that vanish identically
     may be missing.
@@ -433,6 +436,8 @@ def maximal_minors(matrix: sp.Matrix, gens) -> dict[tuple[int, ...], sp.Poly]:
     The same row-by-row cofactor expansion as :func:`determinant`: after the last row the
     partial minors *are* the maximal minors, so all ``C(n, r)`` of them cost about as much
     as one determinant (the seven 6x6 minors of a 7-joint arm share every partial minor).
+    ``check()``, if given, is called before each partial minor is extended (it may raise to
+    stop: :meth:`dhkin.singularities.budget.Budget.check`).
 
     >>> c, s = sp.symbols("c s")
     >>> {k: v.as_expr() for k, v in maximal_minors(sp.Matrix([[c, s, 1]]), [c, s]).items()}
@@ -448,6 +453,8 @@ def maximal_minors(matrix: sp.Matrix, gens) -> dict[tuple[int, ...], sp.Poly]:
         for columns, value in minors.items():
             if value.is_zero:
                 continue
+            if check:
+                check()
             for j in range(width):
                 if j in columns or rows[i][j].is_zero:
                     continue

@@ -1,0 +1,216 @@
+r"""Sampled singular sets: :func:`sampled_singularities`, the analysis without exact factoring.
+
+``analyse(robot, method="numeric")`` (CLI ``dhkin singularities ROBOT --numeric``) for arms
+whose exact analysis is too slow. Conventions: configurations (n,) in radians,
+``*_deg`` fields in degrees; J the task rows (``r`` of ``vx, vy, vz, wx, wy, wz``) of the
+base-frame flange Jacobian, ``r x n``; it loses rank when its smallest singular value
+``sigma_min`` (of ``min(r, n)``) is zero.
+
+The method
+----------
+From :data:`NUMERIC_STARTS` random configurations inside the joint limits (one generator,
+seeded: the result is reproducible) :func:`descend` takes Newton steps on ``sigma_min``
+(forward differences; ``sigma_min`` behaves like the distance to the singular set, so the
+step ``sigma / |grad sigma|`` lands on it) until it is below
+:data:`~dhkin.tolerances.DESCENT_SINGULAR`. Each end point with ``sigma_min`` below
+:data:`~dhkin.tolerances.SEARCH_SINGULAR` is a singular configuration, verified by the SVD
+there; it is classed with the geometric rules of :func:`dhkin.singularities.classify.classify`
+(wrist, elbow, shoulder or other, and the sentence saying why), and the configurations with
+the same class and sentence form one group (:class:`SampledSet`). The lost motion (left
+singular vector, task rows) and the null motion (right singular vector, joints) are those of
+the group's best configuration.
+
+This finds the singular sets that attract descents from random starts; a set of small
+measure, or one reached from few starts, can be missed: the groups are a sample, not a
+proof (the exact analysis is).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..robot import Robot
+from ..spatial import sign_normalised
+from ..tolerances import DESCENT_SINGULAR, SEARCH_SINGULAR
+from .budget import Budget
+from .classify import classify, generic_wrist_pairs
+from .exact import TASK_ROWS
+from .naming import degrees
+from .solve import Sampler
+
+__all__ = ["descend", "sampled_singularities", "SampledSet", "NumericAnalysis",
+           "numeric_text", "NUMERIC_STARTS", "NUMERIC_STEPS", "INCOMPLETE_NOTE"]
+
+#: How many random starts :func:`sampled_singularities` descends from.
+NUMERIC_STARTS = 48
+#: The most Newton steps of one descent.
+NUMERIC_STEPS = 80
+#: The forward-difference step (rad or m) of the gradient of ``sigma_min``.
+DESCENT_STEP = 1e-7
+#: The descents stop when their step rate falls below this (a fraction of a Newton step).
+DESCENT_MIN_RATE = 1e-6
+#: Not a tolerance: the floor of the squared gradient's norm a descent step divides by.
+_NO_DIVISION_BY_ZERO = 1e-30
+
+#: The note of every numeric result.
+INCOMPLETE_NOTE = ("numeric (sampled) analysis: singular configurations found by descents of "
+                   "the smallest singular value from seeded random starts; each is verified "
+                   "by the SVD, but a singular set can be missed (the exact analysis, without "
+                   "--numeric, is complete)")
+
+
+def _sigma_min(sampler: Sampler, q) -> float:
+    return float(np.linalg.svd(sampler.jacobian(q), compute_uv=False)[-1])
+
+
+def descend(sampler: Sampler, q, steps: int = 60) -> tuple[np.ndarray, float]:
+    """Newton steps on the smallest singular value of the task rows of ``sampler`` from
+    ``q`` (n,), kept inside the joint limits; ``(q, sigma_min)`` where the descent ended
+    (below :data:`~dhkin.tolerances.DESCENT_SINGULAR`, or stalled, or after ``steps``)."""
+    robot, rows = sampler.robot, list(sampler.rows)
+    q = np.array(q, dtype=float)
+    rate = 0.5
+    sigma = _sigma_min(sampler, q)
+    for _ in range(steps):
+        h = DESCENT_STEP
+        # the n forward differences in one batched Jacobian and SVD
+        shifted = q + h * np.eye(robot.n)
+        sigmas = np.linalg.svd(robot.jacobian(shifted)[:, rows], compute_uv=False)[:, -1]
+        gradient = (sigmas - sigma) / h
+        size = max(np.dot(gradient, gradient), _NO_DIVISION_BY_ZERO)
+        trial = np.clip(q - rate * sigma * gradient / size, sampler.lower, sampler.upper)
+        trial_sigma = _sigma_min(sampler, trial)
+        if trial_sigma < sigma:
+            q, sigma = trial, trial_sigma
+            rate = min(1.0, rate * 1.5)
+        else:
+            rate *= 0.3
+        if sigma < DESCENT_SINGULAR or rate < DESCENT_MIN_RATE:
+            break
+    return q, float(sigma)
+
+
+@dataclass(frozen=True)
+class SampledSet:
+    """One group of sampled singular configurations with the same class and sentence.
+
+    ``configurations_deg`` (degrees; metres for prismatic joints) and ``sigma_min`` (one
+    each, the SVD check), best first; ``rank_drop`` (singular values below
+    :data:`~dhkin.tolerances.SEARCH_SINGULAR`), ``lost_motion`` (unit, in the task rows)
+    and ``null_motion`` (unit, one entry per joint) at the best configuration;
+    ``null_joints`` the joints (1-based) taking part in the null motion.
+    """
+
+    kind: str
+    description: str
+    configurations_deg: tuple[tuple[float, ...], ...]
+    sigma_min: tuple[float, ...]
+    rank_drop: int
+    lost_motion: tuple[float, ...]
+    null_motion: tuple[float, ...]
+    null_joints: tuple[int, ...]
+
+    def to_json(self) -> dict:
+        """The JSON form (plain numbers, lists and strings)."""
+        return {"kind": self.kind, "description": self.description,
+                "count": len(self.configurations_deg),
+                "max_sigma_min": max(self.sigma_min), "rank_drop": self.rank_drop,
+                "lost_motion": list(self.lost_motion), "null_motion": list(self.null_motion),
+                "null_joints": list(self.null_joints),
+                "configurations_deg": [list(q) for q in self.configurations_deg],
+                "sigma_min": list(self.sigma_min)}
+
+
+@dataclass(frozen=True)
+class NumericAnalysis:
+    """The result of :func:`sampled_singularities`: the arm, the reference point and task
+    rows, the seed, how many descents ran and how many ended singular, the groups
+    (:class:`SampledSet`, most configurations first), the notes and the seconds taken."""
+
+    robot: Robot
+    point: str
+    task: tuple[str, ...]
+    seed: int
+    descents: int
+    singular: int
+    sets: tuple[SampledSet, ...]
+    notes: tuple[str, ...]
+    seconds: float
+    method: str = "numeric"
+
+    def to_json(self) -> dict:
+        """The JSON form: ``method`` is ``"numeric"``; ``sets`` the groups; ``complete``
+        is false (a sampled set may be missed)."""
+        return {"method": self.method, "complete": False, "robot": self.robot.name,
+                "joints": self.robot.n, "point": self.point, "task": list(self.task),
+                "seed": self.seed, "descents": self.descents, "singular": self.singular,
+                "sets": [s.to_json() for s in self.sets], "notes": list(self.notes),
+                "seconds": self.seconds}
+
+
+def _grouped(robot: Robot, sampler: Sampler, found: list) -> tuple[SampledSet, ...]:
+    """The singular end points ``found`` (``(q, sigma)``) classed and grouped."""
+    generic = generic_wrist_pairs(robot, sampler.random_configuration())
+    groups: dict[tuple[str, str], list] = {}
+    for q, sigma in sorted(found, key=lambda item: item[1]):
+        named = classify(robot, q, generic, None, sampler.rows)
+        groups.setdefault((named.kind, named.description), []).append((q, sigma, named))
+    sets = []
+    for (kind, description), members in groups.items():
+        q, _, named = members[0]
+        u, sigma, vt = sampler.singular_values(q)
+        sets.append(SampledSet(
+            kind=kind, description=description,
+            configurations_deg=tuple(degrees(m[0]) for m in members),
+            sigma_min=tuple(m[1] for m in members),
+            rank_drop=int(np.sum(sigma < SEARCH_SINGULAR)),
+            lost_motion=tuple(round(float(x), 12) for x in sign_normalised(u[:, len(sigma) - 1])),
+            null_motion=tuple(round(float(x), 12) for x in sign_normalised(vt[-1])),
+            null_joints=named.null_joints))
+    return tuple(sorted(sets, key=lambda s: (-len(s.configurations_deg), s.kind)))
+
+
+def sampled_singularities(robot: Robot, rows: tuple[int, ...], point: str = "flange",
+                          seed: int = 0, budget: Budget | None = None,
+                          starts: int = NUMERIC_STARTS) -> NumericAnalysis:
+    """The sampled singular sets of the task rows ``rows`` (0..5) of ``robot`` (see the
+    module docstring): ``starts`` descents, seeded by ``seed``, within ``budget`` (its time
+    limit is checked after each descent; default: no limit)."""
+    budget = Budget() if budget is None else budget
+    sampler = Sampler(robot, seed, rows)
+    budget.stage("descents of the smallest singular value")
+    found = []
+    for k in range(starts):
+        q, sigma = descend(sampler, sampler.random_configuration(), NUMERIC_STEPS)
+        if sigma < SEARCH_SINGULAR:
+            found.append((q, sigma))
+        budget.tick(k + 1, starts)
+    budget.stage("classing the singular configurations")
+    sets = _grouped(robot, sampler, found)
+    notes = [INCOMPLETE_NOTE]
+    if not found:
+        notes.append(f"none of the {starts} descents reached a singular configuration: the "
+                     "task rows may never lose rank, or only on a set the descents missed")
+    return NumericAnalysis(robot=robot, point=point, task=tuple(TASK_ROWS[r] for r in rows),
+                           seed=seed, descents=starts, singular=len(found), sets=sets,
+                           notes=tuple(notes), seconds=budget.seconds)
+
+
+def numeric_text(result: NumericAnalysis) -> str:
+    """The text report of a :class:`NumericAnalysis` (degrees)."""
+    robot = result.robot
+    lines = [f"Sampled singularities of {robot.name} ({robot.n} joints; task "
+             f"{', '.join(result.task)}; seed {result.seed})", ""]
+    lines += [f"note: {note}" for note in result.notes]
+    lines += ["", f"{result.singular} of {result.descents} descents reached a singular "
+              f"configuration (sigma_min < {SEARCH_SINGULAR:g}); {len(result.sets)} "
+              f"group{'s' if len(result.sets) != 1 else ''}:"]
+    for k, group in enumerate(result.sets, 1):
+        best = ", ".join(f"{x:.2f}" for x in group.configurations_deg[0])
+        lines += [f"  {k}. {group.kind}: {group.description}",
+                  f"     {len(group.configurations_deg)} configurations, sigma_min at most "
+                  f"{max(group.sigma_min):.1e}, rank drop {group.rank_drop}",
+                  f"     e.g. q = ({best}) deg"]
+    return "\n".join(lines) + f"\n\n({result.seconds:.2f} s)"
