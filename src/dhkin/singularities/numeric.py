@@ -27,6 +27,7 @@ proof (the exact analysis is).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,7 +38,6 @@ from ..tolerances import DESCENT_SINGULAR, SEARCH_SINGULAR
 from .budget import Budget
 from .classify import classify, generic_wrist_pairs
 from .exact import TASK_ROWS
-from .naming import degrees
 from .solve import Sampler
 
 __all__ = ["descend", "sampled_singularities", "SampledSet", "NumericAnalysis",
@@ -150,6 +150,13 @@ class NumericAnalysis:
                 "seconds": self.seconds}
 
 
+def _joint_values(robot: Robot, q) -> tuple[float, ...]:
+    """``q`` (n,) for the JSON and the text: degrees for revolute joints, metres for
+    prismatic ones, rounded to 9 decimals."""
+    return tuple(round(float(x) if prismatic else math.degrees(x), 9)
+                 for x, prismatic in zip(q, robot.prismatic, strict=True))
+
+
 def _grouped(robot: Robot, sampler: Sampler, found: list) -> tuple[SampledSet, ...]:
     """The singular end points ``found`` (``(q, sigma)``) classed and grouped."""
     generic = generic_wrist_pairs(robot, sampler.random_configuration())
@@ -163,7 +170,7 @@ def _grouped(robot: Robot, sampler: Sampler, found: list) -> tuple[SampledSet, .
         u, sigma, vt = sampler.singular_values(q)
         sets.append(SampledSet(
             kind=kind, description=description,
-            configurations_deg=tuple(degrees(m[0]) for m in members),
+            configurations_deg=tuple(_joint_values(robot, m[0]) for m in members),
             sigma_min=tuple(m[1] for m in members),
             rank_drop=int(np.sum(sigma < SEARCH_SINGULAR)),
             lost_motion=tuple(round(float(x), 12) for x in sign_normalised(u[:, len(sigma) - 1])),
@@ -212,5 +219,6 @@ def numeric_text(result: NumericAnalysis) -> str:
         lines += [f"  {k}. {group.kind}: {group.description}",
                   f"     {len(group.configurations_deg)} configurations, sigma_min at most "
                   f"{max(group.sigma_min):.1e}, rank drop {group.rank_drop}",
-                  f"     e.g. q = ({best}) deg"]
+                  f"     e.g. q = ({best}) deg" + (" (m for prismatic joints)"
+                                                   if robot.prismatic.any() else "")]
     return "\n".join(lines) + f"\n\n({result.seconds:.2f} s)"
