@@ -220,10 +220,20 @@ def test_unknown_method():
         analyse(dhkin.load_robot("planar2r"), method="sampled")
 
 
-@pytest.mark.parametrize("name", ["our", "ur5", "puma560", "wam6"])
+def general_6r() -> dhkin.Robot:
+    """The general 6R of issue 24: the Puma 560 with alpha3 = 1 rad (not a multiple of
+    pi/2; benchmarks/singularity_speed.py --general times it and its kin)."""
+    data = yaml.safe_load((Path(__file__).resolve().parents[1] / "robots" / "puma560.yaml")
+                          .read_text())
+    data["joints"][2]["alpha"] = 1
+    return robot_from_dict(data)
+
+
+@pytest.mark.parametrize("name", ["our", "ur5", "puma560", "wam6", "general 6R"])
 def test_numeric_sets_lie_on_the_exact_factors(name):
-    robot = dhkin.load_robot(name)
+    robot = general_6r() if name == "general 6R" else dhkin.load_robot(name)
     exact = analyse(robot)
+    assert all(f.verification.passed for f in exact.factors if f.variables)
     sampled = analyse(robot, method="numeric")
     factors = [f for f in exact.factors if f.variables]
     values = [sp.lambdify(robot.symbols, f.expression, "numpy") for f in factors]

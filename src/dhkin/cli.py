@@ -163,9 +163,6 @@ def _singularities(robot: Robot, args) -> int:
             print(f"... {message}", file=sys.stderr, flush=True)
 
     parameters = "symbolic" if args.symbolic_parameters else "numeric"
-    if args.numeric and args.symbolic_parameters:
-        raise ValueError("--numeric and --symbolic-parameters do not go together: the "
-                         "DH-symbol form is part of the exact analysis")
     try:
         result = analyse(robot, point=args.point, progress=progress, task=args.task,
                          exact_floats=args.exact_floats, parameters=parameters,

@@ -308,7 +308,7 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
         smallest singular value from seeded random starts, grouped and classed by the SVD
         (:func:`dhkin.singularities.numeric.sampled_singularities`, a
         :class:`~dhkin.singularities.numeric.NumericAnalysis`; the sets may be incomplete).
-        ``exact_floats`` and ``parameters`` apply to the exact method only.
+        ``parameters="symbolic"`` needs the exact method.
 
     >>> from dhkin import load_robot
     >>> result = analyse(load_robot("our"))
@@ -321,6 +321,10 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
         raise ValueError(f"unknown parameters {parameters!r}: use 'numeric' or 'symbolic'")
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}: use 'exact' or 'numeric'")
+    if method == "numeric" and parameters == "symbolic":
+        raise ValueError("the numeric method and symbolic parameters do not go together "
+                         "(--numeric, --symbolic-parameters): the DH-symbol form is part of "
+                         "the exact analysis")
     with Budget(time_limit, progress) as budget:
         start = analysis_setup(robot, point, seed, task, exact_floats)
         if method == "numeric":

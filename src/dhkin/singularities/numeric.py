@@ -28,6 +28,7 @@ proof (the exact analysis is).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,35 +62,43 @@ INCOMPLETE_NOTE = ("numeric (sampled) analysis: singular configurations found by
                    "--numeric, is complete)")
 
 
-def _sigma_min(sampler: Sampler, q) -> float:
-    return float(np.linalg.svd(sampler.jacobian(q), compute_uv=False)[-1])
+def _sigma_mins(robot: Robot, rows: list[int], q: np.ndarray) -> np.ndarray:
+    """The smallest singular value of the task rows at each configuration of ``q`` (N, n)."""
+    return np.linalg.svd(robot.jacobian(q)[:, rows], compute_uv=False)[:, -1]
 
 
-def descend(sampler: Sampler, q, steps: int = 60) -> tuple[np.ndarray, float]:
-    """Newton steps on the smallest singular value of the task rows of ``sampler`` from
-    ``q`` (n,), kept inside the joint limits; ``(q, sigma_min)`` where the descent ended
-    (below :data:`~dhkin.tolerances.DESCENT_SINGULAR`, or stalled, or after ``steps``)."""
+def descend(sampler: Sampler, starts, steps: int = 60,
+            check: Callable[[], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Newton steps on the smallest singular value of the task rows of ``sampler`` from each
+    configuration of ``starts`` (N, n), all at once, kept inside the joint limits. Returns
+    ``(q, sigma_min)``, (N, n) and (N,): where each descent ended (below
+    :data:`~dhkin.tolerances.DESCENT_SINGULAR`, or stalled, or after ``steps``).
+    ``check()`` (optional) is called before each step; it may raise to stop."""
     robot, rows = sampler.robot, list(sampler.rows)
-    q = np.array(q, dtype=float)
-    rate = 0.5
-    sigma = _sigma_min(sampler, q)
+    q = np.array(starts, dtype=float).reshape(-1, robot.n)
+    rate = np.full(len(q), 0.5)
+    sigma = _sigma_mins(robot, rows, q)
+    active = np.ones(len(q), dtype=bool)
     for _ in range(steps):
-        h = DESCENT_STEP
-        # the n forward differences in one batched Jacobian and SVD
-        shifted = q + h * np.eye(robot.n)
-        sigmas = np.linalg.svd(robot.jacobian(shifted)[:, rows], compute_uv=False)[:, -1]
-        gradient = (sigmas - sigma) / h
-        size = max(np.dot(gradient, gradient), _NO_DIVISION_BY_ZERO)
-        trial = np.clip(q - rate * sigma * gradient / size, sampler.lower, sampler.upper)
-        trial_sigma = _sigma_min(sampler, trial)
-        if trial_sigma < sigma:
-            q, sigma = trial, trial_sigma
-            rate = min(1.0, rate * 1.5)
-        else:
-            rate *= 0.3
-        if sigma < DESCENT_SINGULAR or rate < DESCENT_MIN_RATE:
+        moving = np.flatnonzero(active)
+        if not moving.size:
             break
-    return q, float(sigma)
+        if check:
+            check()
+        here, h = q[moving], DESCENT_STEP
+        # the n forward differences of every moving descent in one batched Jacobian and SVD
+        shifted = (here[:, None, :] + h * np.eye(robot.n)).reshape(-1, robot.n)
+        gradient = (_sigma_mins(robot, rows, shifted).reshape(len(moving), robot.n)
+                    - sigma[moving, None]) / h
+        size = np.maximum(np.einsum("ij,ij->i", gradient, gradient), _NO_DIVISION_BY_ZERO)
+        step = (rate[moving] * sigma[moving] / size)[:, None] * gradient
+        trial = np.clip(here - step, sampler.lower, sampler.upper)
+        trial_sigma = _sigma_mins(robot, rows, trial)
+        better = trial_sigma < sigma[moving]
+        q[moving[better]], sigma[moving[better]] = trial[better], trial_sigma[better]
+        rate[moving] = np.where(better, np.minimum(1.0, rate[moving] * 1.5), rate[moving] * 0.3)
+        active[moving] = (sigma[moving] >= DESCENT_SINGULAR) & (rate[moving] >= DESCENT_MIN_RATE)
+    return q, sigma
 
 
 @dataclass(frozen=True)
@@ -184,16 +193,14 @@ def sampled_singularities(robot: Robot, rows: tuple[int, ...], point: str = "fla
                           starts: int = NUMERIC_STARTS) -> NumericAnalysis:
     """The sampled singular sets of the task rows ``rows`` (0..5) of ``robot`` (see the
     module docstring): ``starts`` descents, seeded by ``seed``, within ``budget`` (its time
-    limit is checked after each descent; default: no limit)."""
+    limit is checked at each step of the descents; default: no limit)."""
     budget = Budget() if budget is None else budget
     sampler = Sampler(robot, seed, rows)
-    budget.stage("descents of the smallest singular value")
-    found = []
-    for k in range(starts):
-        q, sigma = descend(sampler, sampler.random_configuration(), NUMERIC_STEPS)
-        if sigma < SEARCH_SINGULAR:
-            found.append((q, sigma))
-        budget.tick(k + 1, starts)
+    budget.stage(f"{starts} descents of the smallest singular value")
+    ends, sigmas = descend(sampler, [sampler.random_configuration() for _ in range(starts)],
+                           NUMERIC_STEPS, budget.check)
+    found = [(q, float(sigma)) for q, sigma in zip(ends, sigmas, strict=True)
+             if sigma < SEARCH_SINGULAR]
     budget.stage("classing the singular configurations")
     sets = _grouped(robot, sampler, found)
     notes = [INCOMPLETE_NOTE]

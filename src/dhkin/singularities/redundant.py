@@ -155,7 +155,9 @@ def _sigma_min(sampler: Sampler, q) -> float:
 def _search_singular(robot: Robot, sampler: Sampler, starts: int, steps: int = 60):
     """Local descents of the smallest singular value of the task rows from random starts
     (:func:`~dhkin.singularities.numeric.descend`): ``(q, sigma_min)`` for each start."""
-    return [descend(sampler, sampler.random_configuration(), steps) for _ in range(starts)]
+    ends, sigmas = descend(sampler, [sampler.random_configuration() for _ in range(starts)],
+                           steps)
+    return [(q, float(sigma)) for q, sigma in zip(ends, sigmas, strict=True)]
 
 
 def _gradients(solvers, q) -> np.ndarray:
