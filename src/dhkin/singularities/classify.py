@@ -109,13 +109,17 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
     rows = list(range(6)) if rows is None else list(rows)
     count = len(columns)
     directions, points = joint_axes(robot, q)
-    wrist_joints = columns[-3:]
+    wrist_joints, arm_joints = _wrist_and_arm(robot, columns)
     new_pairs = parallel_pairs(directions, wrist_joints) - generic_pairs
     _, _, vt = np.linalg.svd(robot.jacobian(q)[np.ix_(rows, columns)])
     null = vt[-1] / np.max(np.abs(vt[-1]))
     taking_part = [columns[i] for i in range(count) if abs(null[i]) > NULL_MOTION_PART]
     null_joints = tuple(i + 1 for i in taking_part)
-    first, arm_joints = columns[0], columns[1:count - 3]
+    first = columns[0]
+    if count == 1:  # a one-joint sub-arm (a 1x1 minor): its column vanishes
+        return Classification("other", f"joint {first + 1} alone cannot move the tool in the "
+                              "task direction there (its column of the task rows vanishes)",
+                              null_joints)
     if new_pairs:
         i, j = sorted(new_pairs)[0]
         collinear = np.linalg.norm(np.cross(directions[i], points[j] - points[i])) < (
@@ -152,6 +156,18 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
         return Classification("elbow", text, null_joints)
     return Classification("other", "a rank loss that none of the wrist, shoulder or elbow "
                           "rules name", null_joints)
+
+
+def _wrist_and_arm(robot: Robot, columns: list[int]) -> tuple[list[int], list[int]]:
+    """The wrist joints (0-based) of the sub-arm ``columns`` and the joints between the
+    first and the wrist. A sub-arm of more than three joints has its last three as the
+    wrist; a smaller one (a task of at most three rows) only those of the arm's last three
+    joints (none for the shoulder and elbow joints of a position task at the wrist centre,
+    which must not be named after a wrist)."""
+    if len(columns) > 3:
+        return columns[-3:], columns[1:len(columns) - 3]
+    wrist = [c for c in columns if c >= robot.n - 3]
+    return wrist, [c for c in columns[1:] if c not in wrist]
 
 
 def _stretched(robot: Robot, q, directions, points, columns, rows) -> str | None:

@@ -303,7 +303,8 @@ def _condition(problem: RedundantProblem, factored: FactoredMinors, ordered, q,
                   for f in ordered)
     return Condition(factors=ordered, kinds=kinds, sigma_min=float(sigma[-1]),
                      rank_drop=int(np.sum(sigma < SINGULAR_VALUE)),
-                     configuration_deg=degrees(q))
+                     configuration_deg=degrees(q),
+                     size=min(len(problem.rows), problem.robot.n))
 
 
 def covering_conditions(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,

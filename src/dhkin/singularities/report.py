@@ -50,7 +50,13 @@ def report_text(result: SingularityAnalysis) -> str:
             for name, value in result.blocks.items():
                 lines.append(f"  {name} = {sp.sstr(value)}")
         lines.append("")
-    lines.append("Factors:" if result.factors else "Factors: none")
+    if result.factors:
+        lines.append("Factors:")
+    elif result.conditions:
+        lines.append("Factors common to every minor: none (the arm is singular only on the "
+                     "sets above, where several factors vanish together)")
+    else:
+        lines.append("Factors: none")
     for number, factor in enumerate(result.factors, 1):
         if not factor.variables:
             lines.append(f"  {number}. {sp.sstr(factor.expression)}  (constant, never zero)")

@@ -172,11 +172,12 @@ class Minor:
 @dataclass(frozen=True)
 class Condition:
     """A set of factors, each from a different set of minors, that vanish together so that
-    every 6x6 minor vanishes: a singular set of lower dimension.
+    every maximal (``size`` x ``size``) minor vanishes: a singular set of lower dimension.
 
     ``factors`` sorted (``sympy.default_sort_key``); ``kinds`` the class of each factor in
     the sub-arm of a minor it divides; ``sigma_min`` and ``rank_drop`` of J at
-    ``configuration_deg``, a configuration where they all vanish.
+    ``configuration_deg``, a configuration where they all vanish; ``size`` the order of the
+    minors (``min(task rows, joints)``).
     """
 
     factors: tuple[sp.Expr, ...]
@@ -184,6 +185,7 @@ class Condition:
     sigma_min: float
     rank_drop: int
     configuration_deg: tuple[float, ...]
+    size: int = 6
 
     @property
     def condition(self) -> str:
@@ -194,7 +196,7 @@ class Condition:
     def description(self) -> str:
         """The sentence the report prints for the condition."""
         return (f"{len(self.factors)} factors vanish together, each from a different set of "
-                "minors, so every 6x6 minor vanishes")
+                f"minors, so every {self.size}x{self.size} minor vanishes")
 
     def to_json(self) -> dict:
         """The JSON form (plain numbers, lists and strings; see the module docstring)."""
