@@ -143,7 +143,8 @@ class SearchOutcome:
     """The numeric search for rank-deficient configurations: the conditions read off its
     singular points (``conditions``), the descents, how many reached a singular point and
     how many of those an exact condition explains, the dimension sentences of conditions
-    that need a factor of every minor, and the singular points nothing explains."""
+    that need a factor of every minor, the singular points nothing explains, and the
+    smallest singular value the descents reached."""
 
     conditions: tuple[Condition, ...]
     descents: int
@@ -151,6 +152,7 @@ class SearchOutcome:
     explained: int
     described: tuple[str, ...]
     unexplained: tuple[np.ndarray, ...]
+    smallest: float = float("inf")
 
 
 def _sigma_min(sampler: Sampler, q) -> float:
@@ -398,7 +400,7 @@ def search_conditions(problem: RedundantProblem, factored: FactoredMinors, solve
         new.append(_condition(problem, factored, ordered, q, generic_pairs))
         explained += 1
     return SearchOutcome(tuple(new), len(found), singular, explained, tuple(described),
-                         tuple(unexplained))
+                         tuple(unexplained), min((s for _, s in found), default=float("inf")))
 
 
 def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
@@ -420,9 +422,12 @@ def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
         notes.append("a singular configuration of the numeric search that no exact condition "
                      "explains (numeric only): " + ", ".join(f"{x:.4f}" for x in degrees(q))
                      + " deg")
-    if not exact_found and not outcome.conditions:
+    if not exact_found and not outcome.conditions and not outcome.singular:
+        # the negative answer, checked numerically: no descent came near a singularity
         notes.append(f"the task rows {', '.join(problem.task)} never lose rank: no factor "
-                     "divides every minor and no set of two or three factors covers them all"
+                     "divides every minor and no set of two or three factors covers them all, "
+                     f"and the smallest singular value the numeric search reached is "
+                     f"{outcome.smallest:.2g}"
                      + ("" if problem.wide else "; the position rows alone can lose rank (for "
                         "a planar arm: --task position)"))
     notes.append(f"numeric search: {outcome.descents} descents of the smallest singular value "
