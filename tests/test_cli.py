@@ -167,3 +167,23 @@ def test_at_is_one_option_everywhere():
              if any("--at" in a.option_strings for a in sub._actions)}
     assert set(helps) == {"fk", "jacobian", "distance"}
     assert len({(a.nargs, a.type, a.metavar, a.help) for a in helps.values()}) == 1
+
+
+# ----- issue 24: the analysis answers (one-row tasks, distance --task, JSON schema) ----------
+
+
+@pytest.mark.parametrize("argv", [("planar2r", "--task", "vx"), ("puma560", "--task", "wz")])
+def test_singularities_of_a_one_row_task(capsys, argv):
+    code, out, err = run(capsys, "singularities", *argv)
+    assert code == 0 and "Traceback" not in err
+    assert "6x6" not in out and "1x1 minors" in out and "the other one" not in out
+
+
+def test_distance_task_option(capsys):
+    code, out, _ = run(capsys, "distance", "planar2r", "--at", "0", "60", "--task", "position")
+    assert code == 0 and "sin(theta2) = 0: 60.0000 deg" in out and "task rows vx, vy, vz" in out
+    code, out, _ = run(capsys, "distance", "planar2r", "--at", "0", "60")
+    assert code == 0 and "none: the task rows vx, vy, wz have no singular set" in out
+    assert "--task position" in out
+    code, _, err = run(capsys, "distance", "planar2r", "--at", "0", "60", "--task", "vq")
+    assert code == 2 and err.count("\n") == 1 and "unknown task row 'vq'" in err

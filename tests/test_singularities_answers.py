@@ -10,6 +10,7 @@ import pytest
 
 import dhkin
 from dhkin.singularities import analyse
+from dhkin.singularities.proximity import distance, path_distances
 
 # ----- item 2: a one-row task ----------------------------------------------------------------
 
@@ -88,3 +89,28 @@ def test_a_never_singular_verdict_carries_its_numeric_check():
     q = rng.uniform(robot.limits[:, 0], robot.limits[:, 1], (2000, robot.n))
     sampled = np.linalg.svd(robot.jacobian(q)[:, [0, 1, 5]], compute_uv=False)[:, -1].min()
     assert reached > 1e-3 and sampled > 1e-3
+
+
+# ----- item 13: distance for a task -----------------------------------------------------------
+
+
+def test_distance_takes_a_task():
+    """planar2r's position rows lose rank on sin(theta2) = 0: 60 deg from theta2 = 60."""
+    robot = dhkin.load_robot("planar2r")
+    result = distance(robot, np.radians([0.0, 60.0]), task="position")
+    assert result.task == ("vx", "vy", "vz")
+    (elbow,) = result.factors
+    assert elbow.expression == "sin(theta2)"
+    assert float(elbow.joint_distance_deg) == pytest.approx(60.0)
+    assert float(elbow.sigma_min_nearest) < 1e-12          # of the task rows
+    assert float(result.sigma_min) > 0.1
+
+
+def test_distance_with_no_singular_set_says_why():
+    """planar2r's default task (vx, vy, wz) never loses rank: the result says so."""
+    result = distance(dhkin.load_robot("planar2r"), np.radians([0.0, 60.0]))
+    assert result.factors == () and result.task == ("vx", "vy", "wz")
+    assert any("never lose rank" in note for note in result.notes)
+    path = path_distances(dhkin.load_robot("planar2r"), np.radians([[0.0, 60.0]]),
+                          task="position")
+    assert path.task == ("vx", "vy", "vz") and path.factors[0].closest_deg == pytest.approx(60)

@@ -275,13 +275,13 @@ def test_results_are_frozen_records_with_json():
     with pytest.raises(dataclasses.FrozenInstanceError):
         result.sigma_min = None
     data = result.to_json()
-    assert list(data) == ["robot", "factors", "sigma_min"]
+    assert list(data) == ["robot", "task", "factors", "sigma_min", "notes"]
     assert list(data["factors"][0]) == ["expression", "kind", "joint_distance_deg",
                                         "nearest_deg", "nearest_within_limits", "measure",
                                         "residual", "sigma_min_nearest"]
     json.dumps(data, allow_nan=False)
     path = path_distances(OUR, np.radians([[0, -60, 30, 10, 20, 0], [0, 0, 0, 0, 0, 0]]))
-    assert list(path.to_json()) == ["robot", "rows", "factors", "sigma_min"]
+    assert list(path.to_json()) == ["robot", "rows", "task", "factors", "sigma_min", "notes"]
     assert path.to_json()["factors"][0]["closest"]["row"] in (0, 1)
 
 

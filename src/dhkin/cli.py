@@ -50,6 +50,11 @@ conventions:
                    subsequent_indent=" " * 16) + "\n"
 
 
+#: The ``--task ROWS`` help of ``singularities`` and ``distance`` (the same meaning).
+TASK_HELP = ("rows of J to analyse: vx,vy,vz,wx,wy,wz, position, orientation "
+             "(comma-separated; default: the rows that are not identically zero)")
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit status 2
         self.exit(2, f"{self.prog}: error: {message}\n")
@@ -167,25 +172,30 @@ def _singularities(robot: Robot, args) -> int:
 
 
 def _distance(robot: Robot, args) -> int:
+    task = "" if args.task is None else "task rows {}, "
     if args.path is not None:
         path = np.radians(read_path(args.path, robot.n))
-        result = path_distances(robot, path)
+        result = path_distances(robot, path, task=args.task)
         if args.json:
             print(json.dumps(result.to_json()))
             return 0
         print(f"Distance of {robot.name}'s path {args.path} ({len(path)} rows) to each "
-              "singularity, joint degrees (every joint weighted equally, limits ignored):")
+              f"singularity ({task.format(', '.join(result.task))}joint degrees, every "
+              "joint weighted equally, limits ignored):")
+        _no_singular_set(result)
         for entry in result.factors:
             print(f"  {entry.kind:<9} {entry.expression} = 0: closest at row "
                   f"{entry.closest_row}, {entry.closest_deg:.4f} deg")
         return 0
     q = _angles(robot, args.at)
-    result = distance(robot, q)
+    result = distance(robot, q, task=args.task)
     if args.json:
         print(json.dumps(result.to_json()))
         return 0
-    print(f"Distance of {robot.name} at {args.at} deg to each singularity (joint degrees, "
-          "every joint weighted equally, limits ignored):")
+    print(f"Distance of {robot.name} at {args.at} deg to each singularity "
+          f"({task.format(', '.join(result.task))}joint degrees, every joint weighted "
+          "equally, limits ignored):")
+    _no_singular_set(result)
     for entry in result.factors:
         measure = entry.measure
         extra = (f"; {measure.name} = {float(measure.value):.6g} {measure.unit}"
@@ -194,8 +204,17 @@ def _distance(robot: Robot, args) -> int:
         print(f"  {entry.kind:<9} {entry.expression} = 0: "
               f"{float(entry.joint_distance_deg):.4f} deg, nearest at "
               f"{np.round(entry.nearest_deg, 4).tolist()}{limits}{extra}")
-    print(f"sigma_min(J) = {float(result.sigma_min):.6g}")
+    rows = "" if args.task is None else ", task rows"
+    print(f"sigma_min(J{rows}) = {float(result.sigma_min):.6g}")
     return 0
+
+
+def _no_singular_set(result) -> None:
+    """The lines of ``distance`` when the task has no singular set: the analysis' reasons."""
+    if not result.factors:
+        print(f"  none: the task rows {', '.join(result.task)} have no singular set")
+        for note in result.notes:
+            print(f"  note: {note}")
 
 
 def _ik_target(robot: Robot, args) -> tuple[np.ndarray, np.ndarray | None]:
@@ -375,9 +394,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "a spherical wrist; wrist-center shows the block decoupling)")
     p.add_argument("--symbolic-parameters", action="store_true",
                    help="also give det J in DH symbols (a2, d5, ...; s3, c23 abbreviations)")
-    p.add_argument("--task", metavar="ROWS",
-                   help="rows of J to analyse: vx,vy,vz,wx,wy,wz, position, orientation "
-                        "(comma-separated; default: the rows that are not identically zero)")
+    p.add_argument("--task", metavar="ROWS", help=TASK_HELP)
     p.add_argument("--exact-floats", action="store_true",
                    help="keep float constants as written (default: snap values within a "
                         f"relative {snap} of pi/2, sqrt(2)/2, 0, ... and say so in the notes)")
@@ -389,8 +406,11 @@ def build_parser() -> argparse.ArgumentParser:
     where.add_argument("--path", metavar="FILE",
                        help="CSV, one configuration per row (degrees), a header row allowed, "
                             f"at most {MAX_PATH_BYTES} bytes")
+    p.add_argument("--task", metavar="ROWS",
+                   help="the task whose singularities are measured, as for singularities: "
+                        + TASK_HELP)
     p.add_argument("--json", action="store_true",
-                   help='print {"factors": [...], "sigma_min": s}')
+                   help='print {"task": [...], "factors": [...], "sigma_min": s, "notes": [...]}')
     p = command("ik", "every closed-form inverse kinematics solution, in degrees")
     target = p.add_mutually_exclusive_group(required=True)
     target.add_argument("--target-of", nargs="+", type=float, metavar="DEG",

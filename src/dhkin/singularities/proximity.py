@@ -42,13 +42,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..kinematics import joint_axes
-from ..measures import smallest_singular_value
 from ..model.cache import per_table
 from ..robot import Robot
 from ..spatial import wrap_to_pi
 from ..tolerances import ANGLE
 from .analysis import analyse
 from .compiled import CompiledSet, compile_set, singular_sets
+from .exact import TASK_ROWS, task_rows
 from .measure import MeasurePlan, evaluate_measure, plan_measure
 from .nearest import nearest
 
@@ -132,18 +132,22 @@ class _ByKind:
 @dataclass(frozen=True)
 class DistanceResult(_ByKind):
     """What :func:`distance` returns: ``robot`` (its name), one :class:`FactorDistance` per
-    singular set (``factors``, in the order of :func:`dhkin.singularities.analyse`) and
-    ``sigma_min`` (...), that of J at ``q``."""
+    singular set (``factors``, in the order of :func:`dhkin.singularities.analyse`),
+    ``sigma_min`` (...), that of the task rows of J at ``q``, the task rows (``task``) and,
+    when there is no singular set, the analysis' notes saying why (``notes``)."""
 
     robot: str
     factors: tuple[FactorDistance, ...]
     sigma_min: np.ndarray
+    task: tuple[str, ...] = TASK_ROWS
+    notes: tuple[str, ...] = ()
 
 
     def to_json(self) -> dict:
         """The JSON of ``dhkin distance ROBOT --at ... --json``."""
-        return {"robot": self.robot, "factors": [f.to_json() for f in self.factors],
-                "sigma_min": _json(self.sigma_min)}
+        return {"robot": self.robot, "task": list(self.task),
+                "factors": [f.to_json() for f in self.factors],
+                "sigma_min": _json(self.sigma_min), "notes": list(self.notes)}
 
 
 @dataclass(frozen=True)
@@ -181,41 +185,61 @@ class PathFactorDistance:
 @dataclass(frozen=True)
 class PathDistanceResult(_ByKind):
     """What :func:`path_distances` returns: ``robot`` (its name), ``rows`` (N), one
-    :class:`PathFactorDistance` per singular set and ``sigma_min`` (N,)."""
+    :class:`PathFactorDistance` per singular set, ``sigma_min`` (N,), and ``task`` and
+    ``notes`` as in :class:`DistanceResult`."""
 
     robot: str
     rows: int
     factors: tuple[PathFactorDistance, ...]
     sigma_min: np.ndarray
+    task: tuple[str, ...] = TASK_ROWS
+    notes: tuple[str, ...] = ()
 
 
     def to_json(self) -> dict:
         """The JSON of ``dhkin distance ROBOT --path FILE --json``."""
-        return {"robot": self.robot, "rows": self.rows,
+        return {"robot": self.robot, "rows": self.rows, "task": list(self.task),
                 "factors": [f.to_json() for f in self.factors],
-                "sigma_min": _json(self.sigma_min)}
+                "sigma_min": _json(self.sigma_min), "notes": list(self.notes)}
 
 
 @dataclass(frozen=True)
 class DistanceModel:
     """The singular sets of one arm, compiled (``sets``), with the measure plan of each
-    (``plans``, None for a set without a measure), and the ``analysis`` they come from."""
+    (``plans``, None for a set without a measure), and the ``analysis`` they come from
+    (its task rows, 0..5: ``rows``)."""
 
     robot: Robot
     analysis: object
     sets: tuple[CompiledSet, ...]
     plans: tuple[MeasurePlan | None, ...]
 
+    @property
+    def rows(self) -> list[int]:
+        """The task rows of the analysis (0..5 of ``[v; omega]``)."""
+        return [TASK_ROWS.index(name) for name in self.analysis.task]
+
+    def sigma_min(self, q: np.ndarray) -> np.ndarray:
+        """The smallest singular value (...) of the task rows of the flange J at ``q``."""
+        jac = self.robot.jacobian(q)[..., self.rows, :]
+        return np.linalg.svd(jac, compute_uv=False)[..., -1]
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """The analysis' notes when it found no singular set (they say why), else ()."""
+        return () if self.sets else tuple(self.analysis.notes)
+
 
 @per_table(maxsize=8)
-def distance_model(robot: Robot) -> DistanceModel:
-    """The :class:`DistanceModel` of ``robot`` (its analysis, compiled sets and measure
-    plans), built once per table (:func:`dhkin.model.cache.per_table`: the same arm loaded
-    twice shares it)."""
+def distance_model(robot: Robot, rows: tuple[int, ...] | None = None) -> DistanceModel:
+    """The :class:`DistanceModel` of ``robot`` (its analysis of the task rows ``rows``,
+    0..5, default :func:`dhkin.singularities.default_task`; compiled sets and measure
+    plans), built once per table and task (:func:`dhkin.model.cache.per_table`: the same
+    arm loaded twice shares it)."""
     if not all(j.revolute for j in robot.joints):
         raise ValueError(f"{robot.name} has a prismatic joint: the distance in joint "
                          "degrees covers arms with revolute joints only")
-    analysis = analyse(robot)
+    analysis = analyse(robot, task=None if rows is None else [TASK_ROWS[r] for r in rows])
     sets = tuple(compile_set(robot, s) for s in singular_sets(robot, analysis))
     return DistanceModel(robot, analysis, sets, tuple(plan_measure(robot, c) for c in sets))
 
@@ -229,11 +253,11 @@ def within_limits(robot: Robot, q: np.ndarray) -> np.ndarray:
     return np.all(shifted <= upper + ANGLE, axis=-1)
 
 
-def _checks(robot: Robot, compiled: CompiledSet, nearest_q: np.ndarray):
-    """The largest ``|f|`` (N,) and sigma_min of J (N,) at the nearest points (N, n)."""
+def _checks(model: DistanceModel, compiled: CompiledSet, nearest_q: np.ndarray):
+    """The largest ``|f|`` (N,) and sigma_min of the task rows of J (N,) at the nearest
+    points (N, n)."""
     finite = np.nan_to_num(nearest_q)
-    return (np.max(np.abs(compiled.values(finite)), axis=1),
-            np.asarray(smallest_singular_value(robot, finite)))
+    return (np.max(np.abs(compiled.values(finite)), axis=1), model.sigma_min(finite))
 
 
 def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, lead,
@@ -247,7 +271,7 @@ def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, l
                                                axes)).reshape(lead), plan.unit)
     residual = sigma = None
     if check:
-        residual, sigma = (x.reshape(lead) for x in _checks(robot, compiled, nearest_q))
+        residual, sigma = (x.reshape(lead) for x in _checks(model, compiled, nearest_q))
     return FactorDistance(compiled.set.label, compiled.set.kind,
                           np.degrees(gap).reshape(lead),
                           np.degrees(wrap_to_pi(nearest_q)).reshape(lead + (robot.n,)),
@@ -255,13 +279,15 @@ def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, l
                           residual, sigma)
 
 
-def distance(robot: Robot, q, check: bool = True) -> DistanceResult:
+def distance(robot: Robot, q, check: bool = True,
+             task: str | list | tuple | None = None) -> DistanceResult:
     """Distance from ``q`` (shape ``(..., n)``, radians) to each singularity of ``robot``.
 
     One :class:`FactorDistance` per non-constant factor of
-    :func:`dhkin.singularities.analyse` (and per condition of a redundant arm), in the
-    order listed there, with the ``residual`` and ``sigma_min_nearest`` checks when
-    ``check``. See the module docstring.
+    :func:`dhkin.singularities.analyse` of the task rows ``task`` (as there; default the
+    rows that are not identically zero), and per condition of a redundant arm, in the order
+    listed there, with the ``residual`` and ``sigma_min_nearest`` checks when ``check``.
+    See the module docstring.
 
     >>> from dhkin import load_robot
     >>> result = distance(load_robot("our"), np.radians([0, -60, 30, 10, 20, 0]))
@@ -271,20 +297,22 @@ def distance(robot: Robot, q, check: bool = True) -> DistanceResult:
     >>> round(float(wrist.measure.value), 9), wrist.measure.unit
     (20.0, 'deg')
     """
-    model = distance_model(robot)
+    model = distance_model(robot, None if task is None else task_rows(task))
     q = robot.check_q(q)
     lead = q.shape[:-1]
     flat = q.reshape(-1, robot.n)
     axes = joint_axes(robot, flat)
     factors = tuple(_factor_distance(model, index, flat, axes, lead, check)
                     for index in range(len(model.sets)))
-    sigma = np.asarray(smallest_singular_value(robot, flat)).reshape(lead)
-    return DistanceResult(robot.name, factors, sigma)
+    sigma = model.sigma_min(flat).reshape(lead)
+    return DistanceResult(robot.name, factors, sigma, model.analysis.task, model.notes)
 
 
-def path_distances(robot: Robot, path) -> PathDistanceResult:
-    """:func:`distance` along a path (N, n) (radians), with for each singularity the
-    profile (N,) and the row of closest approach; the checks are made at that row only.
+def path_distances(robot: Robot, path,
+                   task: str | list | tuple | None = None) -> PathDistanceResult:
+    """:func:`distance` along a path (N, n) (radians) for the task rows ``task``, with for
+    each singularity the profile (N,) and the row of closest approach; the checks are made
+    at that row only.
 
     >>> from dhkin import load_robot
     >>> path = np.radians([[0, -60, 30, 10, 20, 0], [0, -60, 30, 10, 2, 0]])
@@ -293,15 +321,16 @@ def path_distances(robot: Robot, path) -> PathDistanceResult:
     (1, 2.0, [20.0, 2.0])
     """
     path = robot.check_q(path)
-    result = distance(robot, path, check=False)
-    model = distance_model(robot)
+    result = distance(robot, path, check=False, task=task)
+    model = distance_model(robot, None if task is None else task_rows(task))
     entries = []
     for compiled, entry in zip(model.sets, result.factors, strict=True):
         profile = entry.joint_distance_deg
         row = int(np.argmin(profile))
-        residual, sigma = _checks(robot, compiled, nearest(compiled, path[row][None])[1])
+        residual, sigma = _checks(model, compiled, nearest(compiled, path[row][None])[1])
         entries.append(PathFactorDistance(
             entry.expression, entry.kind, entry.nearest_deg, entry.nearest_within_limits,
             entry.measure, profile, row, float(profile[row]), float(residual[0]),
             float(sigma[0])))
-    return PathDistanceResult(robot.name, len(path), tuple(entries), result.sigma_min)
+    return PathDistanceResult(robot.name, len(path), tuple(entries), result.sigma_min,
+                              result.task, result.notes)

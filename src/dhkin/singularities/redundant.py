@@ -263,9 +263,10 @@ def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> li
     rows = len(problem.rows)
     if problem.wide:
         count = number_word(rows)
-        return [f"the minor without {out} is identically zero: the other {count} joints "
-                f"can never move the tool in all {count} "
-                f"{'' if rows == 6 else 'task '}directions" for out in zero]
+        others = (f"the other {count} joints can never move the tool in all {count} "
+                  f"{'' if rows == 6 else 'task '}directions" if rows > 1 else
+                  "the other joint can never move the tool in the task direction")
+        return [f"the minor without {out} is identically zero: {others}" for out in zero]
     if zero:
         n = problem.robot.n
         return [f"{len(zero)} of the {len(factored.minors)} {n}x{n} minors are "
