@@ -3,14 +3,19 @@ minor sizes in the messages, the DH-symbol form of every task and the JSON schem
 
 from __future__ import annotations
 
+import importlib
+import re
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import dhkin
+from dhkin.cli import EXAMPLES, build_parser
 from dhkin.singularities import analyse
 from dhkin.singularities.proximity import distance, path_distances
+from dhkin.singularities.result import JSON_KEYS
 
 # ----- item 2: a one-row task ----------------------------------------------------------------
 
@@ -114,3 +119,80 @@ def test_distance_with_no_singular_set_says_why():
     path = path_distances(dhkin.load_robot("planar2r"), np.radians([[0.0, 60.0]]),
                           task="position")
     assert path.task == ("vx", "vy", "vz") and path.factors[0].closest_deg == pytest.approx(60)
+
+
+# ----- item 16: the JSON keeps its meaning; every key described -------------------------------
+
+
+def _paths(data, prefix="") -> set[str]:
+    """Every key path of a JSON value: ``a``, ``a.b``, ``a[].b``."""
+    found = set()
+    if isinstance(data, dict):
+        for key, value in data.items():
+            path = f"{prefix}{key}"
+            found.add(path)
+            if key not in ("parameters", "blocks", "blocks_symbolic", "zero_set",
+                           "solutions_deg", "solutions_m", "solutions_rad",
+                           "solutions_exact"):  # keyed by names, not fixed keys
+                found |= _paths(value, path + ".")
+    elif isinstance(data, list) and data and isinstance(data[0], dict):
+        found.add(prefix.rstrip(".") + "[]")
+        for entry in data:
+            found |= _paths(entry, prefix.rstrip(".") + "[].")
+    return found
+
+
+def _described(path: str) -> bool:
+    names = {name for key in JSON_KEYS for name in _expanded(key)}
+    parts = path.split(".")
+    prefixes = {".".join(parts[:k]) for k in range(1, len(parts) + 1)}
+    return path + "[]" in names or bool(prefixes & names)
+
+
+def _expanded(key: str) -> list[str]:
+    """``"factors[].kind, description"`` -> ``factors[].kind``, ``factors[].description``."""
+    first, *rest = key.split(", ")
+    stem = first.rsplit(".", 1)[0] + "." if "." in first else ""
+    return [first] + [stem + r for r in rest]
+
+
+@pytest.fixture(scope="module")
+def our_symbolic():
+    return analyse(dhkin.load_robot("our"), parameters="symbolic")
+
+
+def test_json_keys_keep_their_meaning_under_symbolic_parameters(our_symbolic):
+    numeric = analyse(dhkin.load_robot("our")).to_json()
+    data = our_symbolic.to_json()
+    assert data["schema_version"] == numeric["schema_version"] == 2
+    for key in ("determinant", "constant", "notes"):
+        assert data[key] == numeric[key]
+    assert [f["expression"] for f in data["factors"]] == [
+        f["expression"] for f in numeric["factors"]]
+    assert re.search(r"\ba2\b", data["determinant_symbolic"])
+    assert not re.search(r"\ba2\b", data["determinant"])
+    assert all("expression_symbolic" in f for f in data["factors"])
+    elbow = next(f for f in data["factors"] if f["kind"] == "elbow")
+    assert elbow["solutions_rad"] == {"theta3": [0.0, pytest.approx(np.pi)]}
+    assert elbow["solutions_exact"] == {"theta3": ["0", "pi"]}
+    assert data["negated"] == list(our_symbolic.symbolic.negated)
+
+
+def test_every_json_key_is_described(our_symbolic):
+    redundant = analyse(dhkin.load_robot("planar2r"), task="vx", parameters="symbolic")
+    wam = analyse(dhkin.load_robot("wam6"))
+    paths = set().union(*(_paths(r.to_json()) for r in (our_symbolic, redundant, wam)))
+    missing = sorted(p for p in paths if not _described(p))
+    assert not missing
+    assert {"factors[].multiplicity", "factors[].copies",
+            "factors[].verification.lost_motion",
+            "factors[].verification.null_motion"} <= {n for k in JSON_KEYS for n in _expanded(k)}
+
+
+def test_the_cli_page_shows_the_json_keys():
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    reference = importlib.import_module("dhkin_reference")
+    text = reference.cli_rst(build_parser(), EXAMPLES, run=lambda example: "(output)")
+    section = text.split("\ndhkin singularities\n")[1].split("\ndhkin distance\n")[0]
+    assert all(f"``{key}``" in section for key in JSON_KEYS)
+    assert "``schema_version``" in section and "Version 1" in section

@@ -59,8 +59,9 @@ def test_our_textbook_form_and_json():
     assert data["parameters"]["a2"] == "43/100" and data["parameters"]["d3"] == "29/200"
     values = {sp.Symbol(k, positive=True): sp.Rational(v) for k, v in data["parameters"].items()}
     for entry in data["factors"]:
-        symbolic_form = sp.sympify(entry["expression"], locals={str(s): s for s in values})
-        numeric = sp.sympify(entry["expression_numeric"])
+        symbolic_form = sp.sympify(entry["expression_symbolic"],
+                                   locals={str(s): s for s in values})
+        numeric = sp.sympify(entry["expression"])
         ratio = sp.simplify(symbolic_form.subs(values) / numeric)
         assert ratio.is_number and ratio > 0
     assert json.loads(json.dumps(data))["factored_latex"].startswith("a_{2} a_{3} s_{3}")

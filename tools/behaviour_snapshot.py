@@ -12,7 +12,8 @@ configurations and on a seeded 40-row path, and ``dhkin ik ARM --target-of ... -
 three seeded configurations (arms without a closed form record the CLI's one-line error).
 Wall-clock fields (``seconds``, ``seconds_exact``, ``elapsed``...) are dropped (two saves of
 the same code then compare equal). ``compare`` prints every file
-whose JSON differs (numbers compared to a relative 1e-9) and exits 1 if any does.
+whose JSON differs (numbers compared to a relative 1e-9) and exits 1 if any does; a
+snapshot saved before the JSON's schema version 2 is upgraded first (:func:`upgraded`).
 """
 
 from __future__ import annotations
@@ -65,6 +66,30 @@ def strip_timing(value):
     if isinstance(value, list):
         return [strip_timing(v) for v in value]
     return value
+
+
+#: Keys the JSON gained in schema version 2 (issue 24): ``singularities`` adds
+#: ``schema_version`` and ``factors[].solutions_exact`` (``solutions_rad`` became numbers);
+#: ``distance`` adds ``task`` and ``notes``. A snapshot saved before them is upgraded.
+SCHEMA_2_KEYS = {"schema_version", "solutions_exact", "task", "notes"}
+
+
+def upgraded(old, new):
+    """``old`` (a snapshot's JSON value) in the form of schema version 2, the keys it lacks
+    taken from ``new``: the answers compare, not the schema."""
+    if isinstance(old, dict) and isinstance(new, dict):
+        old = dict(old)
+        if "schema_version" not in old and "solutions_rad" in old:
+            import sympy as sp
+
+            old["solutions_rad"] = {k: [float(sp.sympify(x)) if isinstance(x, str) else x
+                                        for x in xs] for k, xs in old["solutions_rad"].items()}
+        for key in SCHEMA_2_KEYS & (set(new) - set(old)):
+            old[key] = new[key]
+        return {k: upgraded(v, new.get(k)) for k, v in old.items()}
+    if isinstance(old, list) and isinstance(new, list) and len(old) == len(new):
+        return [upgraded(a, b) for a, b in zip(old, new, strict=True)]
+    return old
 
 
 def save(folder: Path) -> None:
@@ -125,8 +150,8 @@ def compare(old: Path, new: Path) -> int:
             print(f"{before.name}: missing in {new}")
             differing += 1
             continue
-        diffs = same(strip_timing(json.loads(before.read_text())),
-                     strip_timing(json.loads(after.read_text())))
+        newer = strip_timing(json.loads(after.read_text()))
+        diffs = same(upgraded(strip_timing(json.loads(before.read_text())), newer), newer)
         if diffs:
             differing += 1
             print(f"{before.name}: {len(diffs)} differences")

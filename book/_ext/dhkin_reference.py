@@ -295,6 +295,23 @@ def run_example(example: str) -> str:
     return out.getvalue()
 
 
+#: The commands whose ``--json`` keys the page describes, and the module whose
+#: ``JSON_KEYS`` (key -> meaning) holds them: one home, next to the JSON it describes.
+JSON_KEY_MODULES = {"singularities": "dhkin.singularities.result"}
+
+
+def _json_key_rows(command: str) -> list[str]:
+    """The reST table of the ``--json`` keys of ``command`` (none if it has no table)."""
+    if command not in JSON_KEY_MODULES:
+        return []
+    keys = importlib.import_module(JSON_KEY_MODULES[command]).JSON_KEYS
+    lines = ["The keys of ``--json``:", "", ".. list-table::", "   :header-rows: 1",
+             "   :widths: 30 70", "", "   * - key", "     - meaning"]
+    for key, text in keys.items():
+        lines += [f"   * - ``{key}``", f"     - {_escape(text)}"]
+    return lines + [""]
+
+
 def cli_rst(parser: argparse.ArgumentParser, examples: dict[str, str],
             run=run_example) -> str:
     """The reST of the command-line page: ``parser``'s description and conventions, then a
@@ -313,7 +330,7 @@ def cli_rst(parser: argparse.ArgumentParser, examples: dict[str, str],
                   "   * - argument", "     - meaning"]
         for syntax, text in _option_rows(sub):
             lines += [f"   * - ``{syntax}``", f"     - {text or '..'}"]
-        lines += [""]
+        lines += [""] + _json_key_rows(name)
         example = examples.get(name)
         if example is None:
             raise ValueError(f"dhkin.cli.EXAMPLES has no example of the command {name!r}")

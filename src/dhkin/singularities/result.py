@@ -26,6 +26,8 @@ from ..tolerances import SINGULAR_VALUE
 from .notation import abbreviated, symbol_name
 
 __all__ = [
+    "SCHEMA_VERSION",
+    "JSON_KEYS",
     "Verification",
     "Factor",
     "Minor",
@@ -35,6 +37,84 @@ __all__ = [
     "SymbolicParameters",
     "SingularityAnalysis",
 ]
+
+#: The version of the JSON of ``dhkin singularities --json`` (its ``schema_version`` key).
+SCHEMA_VERSION = 2
+
+#: What each key of the JSON of ``dhkin singularities ROBOT --json`` means (``a.b``: key
+#: ``b`` of the object under ``a``; ``a[]``: each entry of the list ``a``), in order; the
+#: book's command-line page shows this table.
+JSON_KEYS = {
+    "schema_version": f"{SCHEMA_VERSION}: every key keeps its meaning whatever the options. "
+                      "Version 1 had no such key: under --symbolic-parameters it replaced "
+                      "determinant and factors[].expression with their DH-symbol forms (the "
+                      "numbers under expression_numeric), and solutions_rad held strings",
+    "robot, joints": "the arm's name and its joint symbols (theta1, ..., dK for a "
+                     "prismatic joint)",
+    "point, task": "the reference point of J (flange or wrist-center) and the analysed rows "
+                   "of J (of vx, vy, vz, wx, wy, wz)",
+    "determinant": "det of the task rows of J in the joint symbols, numbers for the "
+                   "lengths (a sympy string); null when the task matrix is not square",
+    "blocks": "det_J11 and det_J22 (strings) when a spherical wrist decouples J",
+    "constant": "the constant factor of the determinant (a string)",
+    "factors[]": "one entry per factor of the determinant (or common factor of the "
+                 "minors), a factor of power m listed m times, so that the product of the "
+                 "expressions is the determinant",
+    "factors[].expression": "the factor in the joint symbols (a string; its largest "
+                            "coefficient +1)",
+    "factors[].kind, description": "its class (wrist, elbow, shoulder, other) and why",
+    "factors[].multiplicity": "always 1: the power this entry stands for (see copies)",
+    "factors[].copies": "the power of the factor in the determinant: how many entries list it",
+    "factors[].variables, equation": "the joint symbols in it; 'expression = 0' when "
+                                     "several",
+    "factors[].solutions_deg": "exact solutions of a one-variable factor within the joint "
+                               "limits, degrees (revolute joints)",
+    "factors[].solutions_m": "the same for a prismatic joint, metres",
+    "factors[].solutions_rad": "the solutions as numbers, radians (metres for a prismatic "
+                               "joint)",
+    "factors[].solutions_exact": "the solutions exactly (sympy strings, radians or metres)",
+    "factors[].block": "J11 or J22: the block determinant it divides",
+    "factors[].zero_set": "for several variables: sampled curves in the plane of the first "
+                          "two (degrees; the others fixed at fixed_deg)",
+    "factors[].verification": "the check by the SVD of the task rows of J at the factor's "
+                              "zeros: checked (configurations), max_sigma_min, passed, "
+                              "rank_drop, configuration_deg (the first one, degrees)",
+    "factors[].verification.lost_motion": "the unit left singular vector of the smallest "
+                                          "singular value: the direction of tool motion "
+                                          "lost, one component per task row (in the order "
+                                          "of task; m/s and rad/s, base frame)",
+    "factors[].verification.null_motion": "the unit right singular vector: joint rates "
+                                          "(rad/s, m/s for a prismatic joint) that move "
+                                          "nothing in the task",
+    "decoupled, spherical_wrist": "J factored in the wrist blocks; the arm has a wrist "
+                                  "centre",
+    "notes": "sentences on snapped constants, zero minors, the numeric search",
+    "redundant, minors[]": "for a task matrix that is not square: each maximal minor's "
+                           "left_out (joints or rows), constant (0: identically zero) and "
+                           "factors",
+    "conditions[]": "sets of factors that vanish together so that every minor does: "
+                    "factors, condition, kinds, description, sigma_min, rank_drop, "
+                    "configuration_deg (a witness, degrees)",
+    "survival[], search": "which sub-arm singularities stay singular; the numeric search "
+                          "(descents, singular, explained)",
+    "seconds, seconds_exact": "the time of the whole analysis and of its exact part, "
+                              "seconds",
+    "parameters, cancelled": "--symbolic-parameters: each DH symbol's value (metres, "
+                             "strings) and the symbols absent from the result",
+    "negated": "--symbolic-parameters: the symbols whose table length is negative (the "
+               "symbol is the magnitude; the table's value is minus it)",
+    "determinant_symbolic, constant_symbolic, blocks_symbolic": "--symbolic-parameters: "
+        "the same in DH symbols",
+    "factored, factored_latex": "--symbolic-parameters: the factored determinant in the "
+                                "abbreviations (s3, c23), as text and LaTeX",
+    "factors[].expression_symbolic, abbreviated": "--symbolic-parameters: the factor in DH "
+                                                  "symbols, plainly and abbreviated",
+    "minors[].factors_symbolic, constant_symbolic": "--symbolic-parameters: each minor in "
+                                                    "DH symbols",
+    "conditions[].factors_symbolic, condition_symbolic": "--symbolic-parameters: each "
+                                                         "condition in DH symbols",
+    "seconds_symbolic": "--symbolic-parameters: the time of the DH-symbol part, seconds",
+}
 
 
 @dataclass(frozen=True)
@@ -125,8 +205,10 @@ class Factor:
             "variables": [str(v) for v in self.variables],
             "solutions_deg": self.solutions_deg,
             "solutions_m": self.solutions_m,
-            "solutions_rad": {str(v): [sp.sstr(x) for x in xs]
+            "solutions_rad": {str(v): [float(x) for x in xs]
                               for v, xs in self.solutions.items()},
+            "solutions_exact": {str(v): [sp.sstr(x) for x in xs]
+                                for v, xs in self.solutions.items()},
             "description": self.description,
             "multiplicity": self.multiplicity,
         }
@@ -313,39 +395,41 @@ class SymbolicParameters:
         return text
 
     def update_json(self, data: dict, analysis) -> dict:
-        """The JSON form of ``analysis`` (``data``) with the expressions in the symbols:
-        ``determinant``, ``blocks``, ``factors[].expression`` (the numeric one kept as
-        ``expression_numeric``) replaced; ``parameters``, ``cancelled``, ``factored`` and
-        ``factored_latex`` added."""
+        """The JSON form of ``analysis`` (``data``) with the expressions in the symbols
+        added under keys of their own (every key of ``data`` keeps its meaning, see
+        :data:`JSON_KEYS`): ``determinant_symbolic``, ``constant_symbolic``,
+        ``blocks_symbolic``, ``factors[].expression_symbolic`` and ``abbreviated``,
+        ``minors[].factors_symbolic`` and ``constant_symbolic``,
+        ``conditions[].factors_symbolic`` and ``condition_symbolic``; and ``parameters``,
+        ``cancelled``, ``negated``, ``factored``, ``factored_latex``."""
         data = dict(data)
         data["parameters"] = {str(k): sp.sstr(v) for k, v in self.values.items()}
         data["cancelled"] = list(self.cancelled)
+        data["negated"] = list(self.negated)
         if self.determinant is not None:
-            data["determinant"] = sp.sstr(self.determinant)
-            data["constant"] = sp.sstr(self.constant)
+            data["determinant_symbolic"] = sp.sstr(self.determinant)
+            data["constant_symbolic"] = sp.sstr(self.constant)
             data["factored"] = self.factored
             data["factored_latex"] = self.factored_latex
         if self.blocks is not None:
-            data["blocks"] = {k: sp.sstr(v) for k, v in self.blocks.items()}
+            data["blocks_symbolic"] = {k: sp.sstr(v) for k, v in self.blocks.items()}
         if self.minors is not None:
-            names = {m["left_out"]: m for m in data.get("minors", [])}
-            data["minors"] = [dict(names[k], factors=[sp.sstr(f) for f in forms],
-                                   factors_numeric=names[k]["factors"],
-                                   constant=sp.sstr(self.minor_constants[k]),
-                                   constant_numeric=names[k]["constant"])
-                              for k, forms in self.minors.items() if k in names]
+            data["minors"] = [dict(entry, factors_symbolic=[sp.sstr(f) for f in
+                                                            self.minors[entry["left_out"]]],
+                                   constant_symbolic=sp.sstr(
+                                       self.minor_constants[entry["left_out"]]))
+                              if entry["left_out"] in self.minors else entry
+                              for entry in data.get("minors", [])]
         if self.conditions:
-            data["conditions"] = [dict(entry, factors=[sp.sstr(f) for f in forms],
-                                       factors_numeric=entry["factors"],
-                                       condition=" and ".join(f"{sp.sstr(f)} = 0"
-                                                              for f in forms))
+            data["conditions"] = [dict(entry, factors_symbolic=[sp.sstr(f) for f in forms],
+                                       condition_symbolic=" and ".join(
+                                           f"{sp.sstr(f)} = 0" for f in forms))
                                   for entry, forms in zip(data["conditions"], self.conditions,
                                                           strict=True)]
         entries = []
         for factor, symbolic in zip(analysis.factors, self.factors, strict=True):
             entries += [symbolic] * factor.multiplicity
-        data["factors"] = [dict(entry, expression=sp.sstr(symbolic),
-                                expression_numeric=entry["expression"],
+        data["factors"] = [dict(entry, expression_symbolic=sp.sstr(symbolic),
                                 abbreviated=abbreviated(symbolic))
                            for entry, symbolic in zip(data["factors"], entries, strict=True)]
         data["seconds_symbolic"] = round(self.seconds, 3)
@@ -390,6 +474,7 @@ class SingularityAnalysis:
         """The JSON form (``dhkin singularities ROBOT --json``): expressions as strings, a
         factor of multiplicity m listed m times."""
         data = {
+            "schema_version": SCHEMA_VERSION,
             "robot": self.robot.name,
             "joints": self.robot.joint_names,
             "point": self.point,
