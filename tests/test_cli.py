@@ -187,3 +187,19 @@ def test_distance_task_option(capsys):
     assert "--task position" in out
     code, _, err = run(capsys, "distance", "planar2r", "--at", "0", "60", "--task", "vq")
     assert code == 2 and err.count("\n") == 1 and "unknown task row 'vq'" in err
+
+
+def test_symbolic_parameters_of_a_task_that_is_not_square(capsys):
+    """The minors' common factors, compactly (not every minor's factors)."""
+    code, out, err = run(capsys, "singularities", "planar2r", "--task", "position",
+                         "--symbolic-parameters")
+    assert code == 0 and not err.strip().endswith("error:")
+    assert "minor without" not in out
+    assert "common factors: s2" in out
+    code, out, _ = run(capsys, "singularities", "planar2r", "--task", "position",
+                       "--symbolic-parameters", "--json")
+    data = json.loads(out)
+    assert data["schema_version"] == 2 and data["factors"][0]["expression"] == "sin(theta2)"
+    assert data["factors"][0]["expression_symbolic"] == "a1*a2*sin(theta2)" or (
+        "sin(theta2)" in data["factors"][0]["expression_symbolic"])
+    assert data["negated"] == []

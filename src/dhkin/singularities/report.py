@@ -90,7 +90,8 @@ def report_text(result: SingularityAnalysis) -> str:
 def symbolic_text(analysis: SingularityAnalysis) -> str:
     """The lines ``dhkin singularities ROBOT --symbolic-parameters`` adds to the report:
     the symbols and their values, the factored determinant with abbreviations (or, for a
-    redundant arm, each minor's factors), and the cancelled parameters."""
+    task matrix that is not square, the common factors and conditions, as the numeric
+    report lists them), the negative table lengths and the cancelled parameters."""
     symbolic = analysis.symbolic
     lines = ["", "in DH symbols (lengths in metres; c23 = cos(theta2 + theta3), "
              "s234 = sin(theta2 + theta3 + theta4)):"]
@@ -99,11 +100,19 @@ def symbolic_text(analysis: SingularityAnalysis) -> str:
         lines.append(f"  det J = {symbolic.factored}")
         for name, block in (symbolic.blocks or {}).items():
             lines.append(f"  {name} = {abbreviated(block)}")
-    for name, forms in (symbolic.minors or {}).items():
-        lines.append(f"  minor without {name}: factors " +
-                     ", ".join(abbreviated(f) for f in forms))
+    if symbolic.minors is not None:  # the structure of the numeric report, not each minor
+        zero = sum(1 for m in analysis.minors if m.zero)
+        lines.append(f"  each of the {len(symbolic.minors)} minors factored in the symbols "
+                     f"(--json: minors[].factors_symbolic)"
+                     + (f"; {zero} identically zero" if zero else ""))
+        common = [abbreviated(f) for f, numeric in zip(symbolic.factors, analysis.factors,
+                                                        strict=True) if numeric.variables]
+        lines.append("  common factors: " + (", ".join(common) if common else "none"))
     for forms in symbolic.conditions:
         lines.append("  condition: " + " and ".join(f"{abbreviated(f)} = 0" for f in forms))
+    if symbolic.negated:
+        lines.append("  negative table lengths (each symbol is the magnitude): "
+                     + ", ".join(f"{name} enters as -{name}" for name in symbolic.negated))
     cancelled = ", ".join(symbolic.cancelled) if symbolic.cancelled else "none"
     lines.append(f"  cancelled (absent from the result): {cancelled}")
     return "\n".join(lines)
