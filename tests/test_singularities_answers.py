@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy as sp
 
 import dhkin
 from dhkin.cli import EXAMPLES, build_parser
@@ -196,3 +197,47 @@ def test_the_cli_page_shows_the_json_keys():
     section = text.split("\ndhkin singularities\n")[1].split("\ndhkin distance\n")[0]
     assert all(f"``{key}``" in section for key in JSON_KEYS)
     assert "``schema_version``" in section and "Version 1" in section
+
+
+# ----- item 1: the DH-symbol form of every task -----------------------------------------------
+
+SHIPPED = sorted(p.stem for p in (ROOT / "robots").glob("*.yaml"))
+
+
+def _negative_lengths(robot) -> set[str]:
+    """The names ``aK``/``dK`` of the table's negative lengths, read from the table."""
+    return {f"{field}{k + 1}" for k, joint in enumerate(robot.joints)
+            for field in ("a", "d")
+            if getattr(joint, field).is_number and float(getattr(joint, field)) < 0}
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_symbolic_parameters_of_a_one_row_task_on_every_shipped_arm(name):
+    robot = dhkin.load_robot(name)
+    result = analyse(robot, task="wz", parameters="symbolic")
+    assert len(result.symbolic.factors) == len(result.factors)
+    data = result.to_json()
+    assert set(data["negated"]) <= _negative_lengths(robot)
+    assert all("factors_symbolic" in m for m in data["minors"])
+
+
+@pytest.mark.parametrize(("name", "task"), [("planar3r", None), ("planar2r", None),
+                                             ("puma560", "vx,vy,vz,wx,wy")])
+def test_symbolic_parameters_of_the_issue_commands(name, task):
+    robot = dhkin.load_robot(name)
+    result = analyse(robot, task=task, parameters="symbolic")
+    symbolic = result.symbolic
+    for numeric, form in zip(result.factors, symbolic.factors, strict=True):
+        if numeric.variables:   # the symbolic form reduces to the numeric factor
+            ratio = sp.simplify(sp.expand_trig(form.subs(symbolic.values))
+                                / sp.expand_trig(numeric.expression))
+            assert ratio.is_number and ratio != 0
+    text = dhkin.singularities.symbolic_text(result)
+    assert len(text) < 4000 and "minor without" not in text
+
+
+def test_negated_lengths_in_the_json(our_symbolic):
+    """our has d3 = -29/200 in its table: the JSON says so, as the LaTeX text does."""
+    robot = dhkin.load_robot("our")
+    assert our_symbolic.to_json()["negated"] == ["d3"] == sorted(_negative_lengths(robot))
+    assert "d3 enters as -d3" in dhkin.singularities.symbolic_text(our_symbolic)
