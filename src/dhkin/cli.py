@@ -391,7 +391,9 @@ def build_parser() -> argparse.ArgumentParser:
     snap = str(SNAP).replace("e-0", "e-")  # 1e-9, as people write it
     p.add_argument("--point", choices=["flange", "wrist-center"], default="flange",
                    help="reference point for J (det J is the same for both when the arm has "
-                        "a spherical wrist; wrist-center shows the block decoupling)")
+                        "a spherical wrist; wrist-center shows the block decoupling; a task "
+                        "with linear rows but not all three angular ones is analysed at that "
+                        "point, e.g. --task position)")
     p.add_argument("--symbolic-parameters", action="store_true",
                    help="also give det J in DH symbols (a2, d5, ...; s3, c23 abbreviations)")
     p.add_argument("--task", metavar="ROWS", help=TASK_HELP)

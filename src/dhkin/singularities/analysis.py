@@ -284,7 +284,10 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
     point : "flange" or "wrist-center"
         The reference point named in the result. det J is the same for both (see
         :mod:`dhkin.singularities.exact`); for an arm with a spherical wrist the wrist
-        centre is used for the block decoupling either way.
+        centre is used for the block decoupling either way. A task whose rank depends on
+        the point (linear rows without all three angular ones, such as ``"position"``) is
+        analysed at the wrist centre when it is asked for
+        (:func:`tool_at_wrist_centre`), else at the flange.
     progress : callable, optional
         Called with a short message after each step (the CLI prints those after 1 s).
     seed : int
