@@ -241,3 +241,14 @@ def test_negated_lengths_in_the_json(our_symbolic):
     robot = dhkin.load_robot("our")
     assert our_symbolic.to_json()["negated"] == ["d3"] == sorted(_negative_lengths(robot))
     assert "d3 enters as -d3" in dhkin.singularities.symbolic_text(our_symbolic)
+
+
+def test_symbolic_parameters_at_the_wrist_centre():
+    """wam6's position rows at the wrist centre in DH symbols: d6 (the flange offset beyond
+    the centre) cancels, as it must, instead of entering with its number."""
+    result = analyse(dhkin.load_robot("wam6"), point="wrist-center", task="position",
+                     parameters="symbolic")
+    assert "d6" in result.symbolic.cancelled
+    text = dhkin.singularities.symbolic_text(result)
+    common = text.split("common factors: ")[1].splitlines()[0]
+    assert "d6" not in common and "a2 c2 - a3 c23 + d4 s23" in common

@@ -28,7 +28,6 @@ reproducible.
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -36,7 +35,6 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from ..kinematics import link_transforms_symbolic
 from ..model.dh import point_name
 from ..model.snap import snapped_table
 from ..robot import Robot
@@ -47,10 +45,10 @@ from .exact import (
     ExactConstants,
     canonical_form,
     exact_determinant,
-    task_frame,
     task_rows,
 )
 from .factored import NormalisedFactor, determinant_pieces, factored_determinant
+from .geometry import analysed_at
 from .naming import factor_symbols, name_factor, one_variable_solutions
 from .parameters import PARAMETER_MODES, with_symbolic_parameters
 from .redundant import analyse_redundant
@@ -59,8 +57,7 @@ from .solve import FactorSolver, Sampler
 from .trigpoly import TrigVariables
 from .verify import verify
 
-__all__ = ["analyse", "default_task", "analysis_setup", "AnalysisSetup", "ANALYSED_POINTS",
-           "tool_at_wrist_centre"]
+__all__ = ["analyse", "default_task", "analysis_setup", "AnalysisSetup", "ANALYSED_POINTS"]
 
 #: The reference points :func:`analyse` names in its result.
 ANALYSED_POINTS = ("flange", "wrist-center")
@@ -124,22 +121,6 @@ def _check_task(robot: Robot, rows: tuple[int, ...], seed: int) -> None:
             f"({robot.n} joint{'s' if robot.n != 1 else ''}; rows that can move: {reach})")
 
 
-def tool_at_wrist_centre(robot: Robot) -> Robot:
-    """``robot`` with its tool point moved to the wrist centre (the origin of frame
-    ``n-2``, :attr:`dhkin.model.DHTable.wrist_center_frame`), exactly: the point lies on
-    the last two joint axes, so its coordinates in frame ``n`` are constants (metres). The
-    linear rows of the flange J of the result are those of J at the wrist centre."""
-    last_two = link_transforms_symbolic(robot)[-2:]
-    transform = last_two[0] * last_two[1]
-    rotation, origin = transform[:3, :3], transform[:3, 3]
-    centre = (-(rotation.T * origin)).applyfunc(lambda e: sp.simplify(sp.expand_trig(e)))
-    if centre.free_symbols & set(robot.symbols):  # pragma: no cover - a spherical wrist
-        raise AssertionError(f"the wrist centre of {robot.name} moves in frame {robot.n}")
-    tool = sp.eye(4)
-    tool[:3, 3] = centre
-    return Robot.of(dataclasses.replace(robot, tool=tool))
-
-
 def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
                    task: str | list | tuple | None = None,
                    exact_floats: bool = False) -> AnalysisSetup:
@@ -160,9 +141,9 @@ def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
         robot, snaps = snapped_table(robot)
         notes += [snap.note() for snap in snaps]
     rows = task_rows(task) if task is not None else default_task(robot, seed)
-    if point == "wrist-center" and not task_frame(robot, rows)[1]:
-        # linear rows without all three angular ones: their rank depends on the point
-        robot = tool_at_wrist_centre(robot)
+    moved = analysed_at(robot, point, rows)
+    if moved is not robot:
+        robot = moved
         notes.append(f"the rows {', '.join(TASK_ROWS[r] for r in rows)} depend on the "
                      "reference point: they are those of J at the wrist centre (the origin "
                      f"of frame {robot.wrist_center_frame}), where the last three joints do "
@@ -287,7 +268,7 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
         centre is used for the block decoupling either way. A task whose rank depends on
         the point (linear rows without all three angular ones, such as ``"position"``) is
         analysed at the wrist centre when it is asked for
-        (:func:`tool_at_wrist_centre`), else at the flange.
+        (:func:`dhkin.singularities.geometry.analysed_at`), else at the flange.
     progress : callable, optional
         Called with a short message after each step (the CLI prints those after 1 s).
     seed : int

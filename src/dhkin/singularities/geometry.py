@@ -43,19 +43,22 @@ The rules, and why
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
+import sympy as sp
 
 from ..jacobian import reference_position
-from ..kinematics import joint_axes
+from ..kinematics import joint_axes, link_transforms_symbolic
 from ..robot import Robot
 from ..spatial import nearest_point_to_lines
 from ..tolerances import ON_ARM_LINE, PARALLEL, length_tolerance
+from .exact import task_frame
 
 __all__ = ["ArmPoint", "wrist_point", "shoulder_candidates", "shoulder_reach",
            "shoulder_point_of", "shoulder_point", "distance_from_axis",
-           "distance_from_shoulder_axis", "line_angle"]
+           "distance_from_shoulder_axis", "line_angle", "tool_at_wrist_centre", "analysed_at"]
 
 
 @dataclass(frozen=True)
@@ -90,6 +93,33 @@ def wrist_point(robot: Robot) -> ArmPoint:
     if robot.n <= 2:
         return ArmPoint("the tool point", "flange")
     return _frame(robot.n - 2 if robot.n >= 5 else robot.n - 1)
+
+
+def tool_at_wrist_centre(robot: Robot) -> Robot:
+    """``robot`` with its tool point moved to the wrist centre (the origin of frame
+    ``n-2``, :attr:`dhkin.model.DHTable.wrist_center_frame`), exactly: the point lies on
+    the last two joint axes, so its coordinates in frame ``n`` are constants (metres). The
+    linear rows of the flange J of the result are those of J at the wrist centre."""
+    last_two = link_transforms_symbolic(robot)[-2:]
+    transform = last_two[0] * last_two[1]
+    rotation, origin = transform[:3, :3], transform[:3, 3]
+    centre = (-(rotation.T * origin)).applyfunc(lambda e: sp.simplify(sp.expand_trig(e)))
+    if centre.free_symbols & set(robot.symbols):  # pragma: no cover - a spherical wrist
+        raise AssertionError(f"the wrist centre of {robot.name} moves in frame {robot.n}")
+    tool = sp.eye(4)
+    tool[:3, 3] = centre
+    return Robot.of(dataclasses.replace(robot, tool=tool))
+
+
+def analysed_at(robot: Robot, point: str, rows: tuple[int, ...]) -> Robot:
+    """The arm whose flange J has, in the task rows ``rows`` (0..5), the rank of J at
+    ``point`` (``"flange"`` or ``"wrist-center"``): ``robot`` itself, or, for the wrist
+    centre and a task whose rank depends on the point (linear rows without all three
+    angular ones, :func:`dhkin.singularities.exact.task_frame`), :func:`tool_at_wrist_centre`
+    of it. The numeric analysis and its DH-symbol repetition both go through here."""
+    if point == "wrist-center" and not task_frame(robot, rows)[1]:
+        return tool_at_wrist_centre(robot)
+    return robot
 
 
 def shoulder_candidates(robot: Robot) -> list[ArmPoint]:

@@ -37,6 +37,7 @@ import sympy as sp
 from ..robot import Robot
 from .exact import TASK_ROWS, ExactConstants, exact_determinant, task_jacobian
 from .factored import determinant_pieces, factored_determinant, minor_index_sets
+from .geometry import analysed_at
 from .result import SymbolicParameters
 from .trigpoly import TrigVariables, reduce_circle, to_fourier
 
@@ -195,6 +196,7 @@ def symbolic_parameters(analysis) -> SymbolicParameters:
     started = time.perf_counter()
     table, values = symbolic_table(analysis.robot)
     rows = tuple(TASK_ROWS.index(name) for name in analysis.task)
+    table = analysed_at(table, analysis.point, rows)  # the wrist centre in the symbols
     if analysis.minors is not None:
         return _symbolic_minors(analysis, table, values, rows, started)
     return _symbolic_determinant(analysis, table, values, rows, started)
