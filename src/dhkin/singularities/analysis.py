@@ -42,8 +42,15 @@ from ..robot import Robot
 from ..tolerances import SINGULAR_VALUE, TASK_ROW_ZERO
 from .budget import Budget
 from .classify import generic_wrist_pairs
-from .exact import TASK_ROWS, ExactConstants, canonical_form, exact_determinant, task_rows
+from .exact import (
+    TASK_ROWS,
+    ExactConstants,
+    canonical_form,
+    exact_determinant,
+    task_rows,
+)
 from .factored import NormalisedFactor, determinant_pieces, factored_determinant
+from .geometry import analysed_at
 from .naming import factor_symbols, name_factor, one_variable_solutions
 from .numeric import NumericAnalysis, sampled_singularities
 from .parameters import PARAMETER_MODES, with_symbolic_parameters
@@ -157,6 +164,13 @@ def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
         robot, snaps = snapped_table(robot)
         notes += [snap.note() for snap in snaps]
     rows = task_rows(task) if task is not None else default_task(robot, seed)
+    moved = analysed_at(robot, point, rows)
+    if moved is not robot:
+        robot = moved
+        notes.append(f"the rows {', '.join(TASK_ROWS[r] for r in rows)} depend on the "
+                     "reference point: they are those of J at the wrist centre (the origin "
+                     f"of frame {robot.wrist_center_frame}), where the last three joints do "
+                     "not move it")
     _check_task(robot, rows, seed)
     return AnalysisSetup(robot, point, rows, tuple(notes))
 
@@ -277,7 +291,10 @@ def analyse(robot: Robot, point: str = "flange", progress: Callable[[str], None]
     point : "flange" or "wrist-center"
         The reference point named in the result. det J is the same for both (see
         :mod:`dhkin.singularities.exact`); for an arm with a spherical wrist the wrist
-        centre is used for the block decoupling either way.
+        centre is used for the block decoupling either way. A task whose rank depends on
+        the point (linear rows without all three angular ones, such as ``"position"``) is
+        analysed at the wrist centre when it is asked for
+        (:func:`dhkin.singularities.geometry.analysed_at`), else at the flange.
     progress : callable, optional
         Called with a short message at each step and, in the long loops, with "k of m" at
         most every :data:`~dhkin.singularities.budget.TICK_SECONDS` (the CLI prints those

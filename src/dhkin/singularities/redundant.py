@@ -138,7 +138,8 @@ class SearchOutcome:
     """The numeric search for rank-deficient configurations: the conditions read off its
     singular points (``conditions``), the descents, how many reached a singular point and
     how many of those an exact condition explains, the dimension sentences of conditions
-    that need a factor of every minor, and the singular points nothing explains."""
+    that need a factor of every minor, the singular points nothing explains, and the
+    smallest singular value the descents reached."""
 
     conditions: tuple[Condition, ...]
     descents: int
@@ -146,6 +147,7 @@ class SearchOutcome:
     explained: int
     described: tuple[str, ...]
     unexplained: tuple[np.ndarray, ...]
+    smallest: float = float("inf")
 
 
 def _sigma_min(sampler: Sampler, q) -> float:
@@ -241,9 +243,10 @@ def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> li
     rows = len(problem.rows)
     if problem.wide:
         count = number_word(rows)
-        return [f"the minor without {out} is identically zero: the other {count} joints "
-                f"can never move the tool in all {count} "
-                f"{'' if rows == 6 else 'task '}directions" for out in zero]
+        others = (f"the other {count} joints can never move the tool in all {count} "
+                  f"{'' if rows == 6 else 'task '}directions" if rows > 1 else
+                  "the other joint can never move the tool in the task direction")
+        return [f"the minor without {out} is identically zero: {others}" for out in zero]
     if zero:
         n = problem.robot.n
         return [f"{len(zero)} of the {len(factored.minors)} {n}x{n} minors are "
@@ -283,7 +286,8 @@ def _condition(problem: RedundantProblem, factored: FactoredMinors, ordered, q,
                   for f in ordered)
     return Condition(factors=ordered, kinds=kinds, sigma_min=float(sigma[-1]),
                      rank_drop=int(np.sum(sigma < SINGULAR_VALUE)),
-                     configuration_deg=degrees(q))
+                     configuration_deg=degrees(q),
+                     size=min(len(problem.rows), problem.robot.n))
 
 
 def covering_conditions(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
@@ -380,7 +384,7 @@ def search_conditions(problem: RedundantProblem, factored: FactoredMinors, solve
         new.append(_condition(problem, factored, ordered, q, generic_pairs))
         explained += 1
     return SearchOutcome(tuple(new), len(found), singular, explained, tuple(described),
-                         tuple(unexplained))
+                         tuple(unexplained), min((s for _, s in found), default=float("inf")))
 
 
 def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
@@ -402,9 +406,12 @@ def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
         notes.append("a singular configuration of the numeric search that no exact condition "
                      "explains (numeric only): " + ", ".join(f"{x:.4f}" for x in degrees(q))
                      + " deg")
-    if not exact_found and not outcome.conditions:
+    if not exact_found and not outcome.conditions and not outcome.singular:
+        # the negative answer, checked numerically: no descent came near a singularity
         notes.append(f"the task rows {', '.join(problem.task)} never lose rank: no factor "
-                     "divides every minor and no set of two or three factors covers them all"
+                     "divides every minor and no set of two or three factors covers them all, "
+                     f"and the smallest singular value the numeric search reached is "
+                     f"{outcome.smallest:.2g}"
                      + ("" if problem.wide else "; the position rows alone can lose rank (for "
                         "a planar arm: --task position)"))
     notes.append(f"numeric search: {outcome.descents} descents of the smallest singular value "
