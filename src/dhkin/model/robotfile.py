@@ -378,7 +378,8 @@ def read_robot_file(path_or_name: str | Path) -> DHTable:
     6
     """
     text_path = str(path_or_name)
-    shown = text_path if len(text_path) <= 80 else text_path[:77] + "..."  # for messages
+    # For messages: a path is named whole unless it is absurdly long (then its head and tail).
+    shown = text_path if len(text_path) <= 200 else text_path[:100] + "..." + text_path[-60:]
     is_name = (isinstance(path_or_name, str) and "/" not in text_path and "\\" not in text_path
                and not text_path.endswith((".yaml", ".yml"))
                and _kind(Path(text_path), shown) is None)
