@@ -61,7 +61,7 @@ test: venv
 	    "ruff" "$(VENV)/bin/ruff check src tests benchmarks book/_ext tools" \
 	    "pytest" "$(PY) -m pytest tests/ --ignore=tests/browser --ignore=tests/lab --ignore=tests/live -q" \
 	    "doctest" "$(PY) -m pytest --doctest-modules src -q -p no:cacheprovider" \
-	    "nbval" "$(PY) -m pytest --nbval-lax --nbval-current-env --nbval-cell-timeout=60 book/ -q -p no:cacheprovider" \
+	    "nbval" "$(PY) -m pytest --nbval-lax --nbval-current-env --nbval-cell-timeout=120 book/ -q -p no:cacheprovider" \
 	    "book" "$(JB) build . --all -W -n --keep-going" \
 	    "browser" "$(PY) -m pytest tests/browser -q" \
 	    $(LIVE_STAGES)

@@ -27,7 +27,10 @@ execute:
   # Every notebook runs on every build; results are cached in _build/.jupyter_cache,
   # so an unchanged notebook is not re-run. A cell error fails the build.
   execute_notebooks: cache
-  timeout: 60
+  # Seconds per cell: a guard against a hang, not a speed test (benchmarks/ measures speed);
+  # the slowest cell takes about 20 s on a loaded two-core machine. Not larger: kernels with
+  # ipywidgets sometimes stall for exactly the timeout before finishing (nbclient).
+  timeout: 120
   allow_errors: false
   # Keep stderr visible (e.g. warnings) so that they are noticed.
   stderr_output: show

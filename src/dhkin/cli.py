@@ -29,7 +29,7 @@ from .singularities import analyse, report_text, symbolic_text
 from .singularities.budget import AnalysisTimeout, checked_time_limit
 from .singularities.numeric import numeric_text
 from .singularities.proximity import distance, path_distances
-from .tolerances import JOINT_LIMIT, SNAP
+from .tolerances import SNAP
 
 __all__ = ["main", "build_parser", "HANDLERS", "EXAMPLES", "CONVENTIONS_HELP",
            "MAX_POSE_BYTES", "DEFAULT_TIME_LIMIT"]
@@ -87,11 +87,9 @@ def _angles(robot: Robot, degrees: list[float] | None) -> np.ndarray:
 
 def _warn_outside_limits(robot: Robot, q: np.ndarray) -> None:
     """One warning line on stderr per joint of ``q`` (n,) outside its limits as written
-    (not wrapped by turns; up to :data:`dhkin.tolerances.JOINT_LIMIT`)."""
-    for k, joint in enumerate(robot.joints):
-        lower, upper = robot.limits[k]
-        if lower - JOINT_LIMIT <= q[k] <= upper + JOINT_LIMIT:
-            continue
+    (:meth:`dhkin.model.dh.DHTable.outside_limits`)."""
+    for k in np.flatnonzero(robot.outside_limits(q)):
+        joint, (lower, upper) = robot.joints[k], robot.limits[k]
         unit, scale = ("deg", 180 / np.pi) if joint.revolute else ("m", 1.0)
         print(f"dhkin: warning: --at {robot.joint_names[k]} = {_number(q[k] * scale, 4)} "
               f"{unit} is outside its limits {lower * scale:.1f} .. {upper * scale:.1f} "

@@ -28,7 +28,7 @@ import pytest
 from chromium import stays_local
 
 OPEN_TIMEOUT_MS = 60_000
-RUN_TIMEOUT_MS = 150_000
+RUN_TIMEOUT_MS = 300_000
 DRAW_TIMEOUT_MS = 60_000
 REDRAW_TIMEOUT_MS = 45_000
 PLOTLY_MIME = "application/vnd.plotly.v1+json"

@@ -37,6 +37,7 @@ import numpy as np
 import sympy as sp
 
 from ..spatial import screw_x, screw_z
+from ..tolerances import JOINT_LIMIT
 
 __all__ = [
     "CONVENTIONS",
@@ -285,6 +286,18 @@ class DHTable:
     def limits(self) -> np.ndarray:
         """Joint limits as floats, shape ``(n, 2)``, rad (m for prismatic joints)."""
         return np.array([[float(lo), float(hi)] for lo, hi in (j.limits for j in self.joints)])
+
+    def outside_limits(self, q) -> np.ndarray:
+        """Which joints of ``q`` (n,), rad (m for prismatic joints), are outside their limits
+        as written (not wrapped by turns), past a limit by more than
+        :data:`dhkin.tolerances.JOINT_LIMIT`: shape ``(n,)`` bool.
+
+        >>> from dhkin import load_robot
+        >>> load_robot("wam7").outside_limits([0, 0, 0, 0, 3, 0, 0]).nonzero()[0].tolist()
+        [4]
+        """
+        q = np.asarray(q, dtype=float)
+        return (q < self.limits[:, 0] - JOINT_LIMIT) | (q > self.limits[:, 1] + JOINT_LIMIT)
 
     @cached_property
     def prismatic(self) -> np.ndarray:

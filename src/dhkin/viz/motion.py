@@ -19,7 +19,6 @@ from ..kinematics import reach
 from ..measures import velocity_ellipsoid
 from ..redundancy import DampingSweep, swivel_circle
 from ..robot import Robot
-from ..tolerances import JOINT_LIMIT
 from .arm import arm_traces
 from .scene import (
     DEFAULT_HEIGHT,
@@ -134,13 +133,6 @@ def ellipsoid_path_figure(robot: Robot, path, *, part: str = "linear", scale: fl
     return slider_figure(states, labels, layout=layout, prefix="sample ")
 
 
-def _outside_limits(robot: Robot, q) -> list[int]:
-    """1-based numbers of the joints of ``q`` (n,) outside their limits."""
-    q = np.asarray(q, dtype=float)
-    return [k + 1 for k in range(robot.n)
-            if q[k] < robot.limits[k, 0] - JOINT_LIMIT or q[k] > robot.limits[k, 1] + JOINT_LIMIT]
-
-
 def _self_motion_traces(robot: Robot, q, circle, status_at) -> list:
     """The arm at ``q`` with its self-motion circle, the shoulder-wrist line and a status text."""
     traces = arm_traces(robot, q)
@@ -155,7 +147,7 @@ def _self_motion_traces(robot: Robot, q, circle, status_at) -> list:
         line={"color": PALETTE["muted"], "width": 3}, marker={"size": 4,
                                                                "color": PALETTE["muted"]},
         hovertemplate="%{text}<br>x=%{x:.3f} m<br>y=%{y:.3f} m<br>z=%{z:.3f} m<extra></extra>"))
-    outside = _outside_limits(robot, q)
+    outside = (np.flatnonzero(robot.outside_limits(q)) + 1).tolist()
     status = ("all joints within their limits" if not outside else
               "outside its limits: joint " + ", ".join(str(k) for k in outside))
     traces.append(go.Scatter3d(
