@@ -392,7 +392,9 @@ def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
     """The notes on the numeric search (and on a task that never loses rank)."""
     notes = []
     if outcome.conditions:
-        notes.append(f"{len(outcome.conditions)} of the conditions were read off singular "
+        count = len(outcome.conditions)
+        verb = "was" if count == 1 else "were"
+        notes.append(f"{count} of the conditions {verb} read off singular "
                      "configurations of the numeric search: the factors that vanish there "
                      f"(below {FACTOR_VANISHING:g}); the condition itself is exact (each "
                      "non-zero minor has one of its factors), the point is a numeric witness, "

@@ -79,7 +79,8 @@ def report_text(result: SingularityAnalysis) -> str:
                          f", {count} sampled points")
         v = factor.verification
         if v is not None:
-            lines.append(f"     verified: {v.checked} configurations, smallest singular value "
+            noun = "configuration" if v.checked == 1 else "configurations"
+            lines.append(f"     verified: {v.checked} {noun}, smallest singular value "
                          f"at most {v.max_sigma_min:.1e} ({'ok' if v.passed else 'FAILED'}), "
                          f"rank drop {v.rank_drop}")
     lines.append("")
