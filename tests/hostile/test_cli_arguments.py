@@ -33,23 +33,16 @@ def run(capsys, *argv):
     return code, out, err
 
 
-def refused(capsys, *argv) -> str:
-    code, out, err = run(capsys, *argv)
-    assert code == 2 and out == "", (code, out, err)
-    assert err.count("\n") == 1 and "Traceback" not in err, err
-    return err
-
-
 LONG = "a" * 300
 
 
 @pytest.mark.parametrize("robot", [LONG, LONG + ".yaml", "/tmp/" + LONG, "x/" * 3000,
                                    "\x00", "", " ", "..", "/", "-", "our\x00.yaml"])
 @pytest.mark.parametrize("command", ["show", "fk", "singularities"])
-def test_robot_names_and_paths(capsys, command, robot):
+def test_robot_names_and_paths(refused, command, robot):
     """Item 5: a name over the file-name limit ended in an OSError traceback."""
     argv = [command, robot] + (["--at", "0"] if command == "fk" else [])
-    err = refused(capsys, *argv)
+    err = refused(*argv)
     assert len(err) < 400
 
 
@@ -59,8 +52,8 @@ BAD_AT = [["--at"], ["--at", "x"], ["--at", "nan", "0"], ["--at", "inf", "0"],
 
 @pytest.mark.parametrize("command", ["fk", "jacobian", "distance"])
 @pytest.mark.parametrize("at", BAD_AT, ids=" ".join)
-def test_bad_joint_angles(capsys, command, at):
-    refused(capsys, command, "planar2r", *at)
+def test_bad_joint_angles(refused, command, at):
+    refused(command, "planar2r", *at)
 
 
 def test_at_outside_the_limits_warns_naming_the_joint(capsys):
@@ -165,8 +158,8 @@ BAD_OPTIONS = [
 
 
 @pytest.mark.parametrize("argv", BAD_OPTIONS, ids=" ".join)
-def test_bad_options_are_one_line(capsys, argv):
-    refused(capsys, *argv)
+def test_bad_options_are_one_line(refused, argv):
+    refused(*argv)
 
 
 def test_huge_pose_prints_in_scientific_form(tmp_path, capsys):

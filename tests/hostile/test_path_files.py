@@ -60,21 +60,16 @@ HOSTILE = {
 
 
 @pytest.mark.parametrize("name", list(HOSTILE))
-def test_hostile_path_file(tmp_path, capsys, name):
+def test_hostile_path_file(tmp_path, refused, name):
     path = write(tmp_path, HOSTILE[name])
-    assert main(["distance", "planar2r", "--path", str(path)]) == 2
-    out, err = capsys.readouterr()
-    assert out == "" and err.count("\n") == 1 and "Traceback" not in err
-    assert str(path) in err
+    assert str(path) in refused("distance", "planar2r", "--path", str(path))
 
 
-def test_not_utf8_missing_folder_too_long(tmp_path, capsys):
+def test_not_utf8_missing_folder_too_long(tmp_path, refused):
     bad = tmp_path / "bad.csv"
     bad.write_bytes(b"\xff0,0\n")
     for target in (bad, tmp_path / "missing.csv", tmp_path, tmp_path / ("a" * 300)):
-        assert main(["distance", "planar2r", "--path", str(target)]) == 2
-        out, err = capsys.readouterr()
-        assert out == "" and err.count("\n") == 1
+        refused("distance", "planar2r", "--path", str(target))
 
 
 def test_a_good_path_with_a_bom_runs(tmp_path, capsys):

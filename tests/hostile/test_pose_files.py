@@ -47,30 +47,25 @@ HOSTILE = {
 
 
 @pytest.mark.parametrize("name", list(HOSTILE))
-def test_hostile_pose_file(tmp_path, capsys, name):
+def test_hostile_pose_file(tmp_path, refused, name):
     path = tmp_path / "pose.json"
     path.write_text(HOSTILE[name])
-    assert main(["ik", "puma560", "--pose", str(path)]) == 2
-    out, err = capsys.readouterr()
-    assert out == "" and err.count("\n") == 1 and "Traceback" not in err
+    err = refused("ik", "puma560", "--pose", str(path))
     assert f"--pose {path}" in err or "rigid" in err, err
 
 
-def test_pose_file_with_a_400_digit_integer(tmp_path, capsys):
+def test_pose_file_with_a_400_digit_integer(tmp_path, refused):
     """Item 4: an OverflowError traceback."""
     path = tmp_path / "p.json"
     path.write_text(HOSTILE["huge integer"])
-    assert main(["ik", "puma560", "--pose", str(path)]) == 2
-    assert "too large" in capsys.readouterr().err
+    assert "too large" in refused("ik", "puma560", "--pose", str(path))
 
 
-def test_pose_file_that_is_not_utf8_or_missing(tmp_path, capsys):
+def test_pose_file_that_is_not_utf8_or_missing(tmp_path, refused):
     path = tmp_path / "p.json"
     path.write_bytes(b"\xff\xfe[")
     for target in (path, tmp_path / "missing.json", tmp_path, tmp_path / ("a" * 300)):
-        assert main(["ik", "puma560", "--pose", str(target)]) == 2
-        out, err = capsys.readouterr()
-        assert out == "" and err.count("\n") == 1 and "--pose" in err
+        assert "--pose" in refused("ik", "puma560", "--pose", str(target))
 
 
 def test_fk_json_output_is_a_pose_file(tmp_path, capsys):
