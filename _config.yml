@@ -112,5 +112,8 @@ sphinx:
     # members in the order of the source.
     autodoc_typehints: signature
     autodoc_member_order: bysource
+    # The page contents of an API page list its module sections, not every function and
+    # attribute (dhkin.singularities has over 350; its "Public names" table links them).
+    toc_object_entries: false
     add_module_names: false
     python_use_unqualified_type_names: true

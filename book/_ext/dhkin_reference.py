@@ -49,8 +49,15 @@ logger = logging.getLogger(__name__)
 #: The modules with an API page, in the order of the Reference part.
 PAGES = ("dhkin", "dhkin.model", "dhkin.spatial", "dhkin.kinematics", "dhkin.jacobian",
          "dhkin.robot", "dhkin.measures", "dhkin.statics", "dhkin.singularities",
-         "dhkin.zerosets", "dhkin.ik", "dhkin.redundancy", "dhkin.viz", "dhkin.book",
-         "dhkin.tolerances")
+         "dhkin.singularities.proximity", "dhkin.zerosets", "dhkin.ik", "dhkin.redundancy",
+         "dhkin.viz", "dhkin.book", "dhkin.tolerances")
+
+#: Modules documented on another page than their package's, with the page: the distance to
+#: the singularities has a page of its own (with the modules it is built from), so that the
+#: page of ``dhkin.singularities`` stays readable (and under the site's 600 KiB per page).
+COMPANIONS = {"dhkin.singularities.proximity": ("dhkin.singularities.compiled",
+                                                "dhkin.singularities.nearest",
+                                                "dhkin.singularities.measure")}
 
 #: External packages whose names appear in signatures (type hints): the build is offline
 #: (no intersphinx), so references to them are not resolved, and only to them.
@@ -224,9 +231,11 @@ def api_rst(module_name: str) -> str:
         if kind(getattr(module, name)) != "module" and \
                 home_of(module_name, name) == f"{module_name}.{name}":
             lines += _entry(f"{module_name}.{name}", module_name, name)
-    for sub in [m for m in all_modules() if m.startswith(module_name + ".")
-                and m not in PAGES and not any(m.startswith(p + ".") for p in PAGES
-                                                if p.startswith(module_name + "."))]:
+    moved = {m for companions in COMPANIONS.values() for m in companions}
+    subs = [m for m in all_modules() if m.startswith(module_name + ".")
+            and m not in PAGES and m not in moved
+            and not any(m.startswith(p + ".") for p in PAGES if p.startswith(module_name + "."))]
+    for sub in subs + list(COMPANIONS.get(module_name, ())):
         lines += [sub, "-" * len(sub), "", f".. automodule:: {sub}", ""]
         own = [n for n in exported(sub) if kind(getattr(importlib.import_module(sub), n))
                != "module" and home_of(sub, n) == f"{sub}.{n}"]
