@@ -22,10 +22,11 @@ from ..spatial import pose_deviation
 from ..tolerances import RELATIVE_RANK
 from .finish import MAX_SOLUTIONS
 from .flags import COUNT, is_singular
+from .offset import solve_poses as solve_offset_wrist
 from .parallel import solve_poses as solve_three_parallel
 from .results import IKBatch, IKResult, notes
 from .spherical import solve_poses as solve_spherical_wrist
-from .structure import SphericalWrist, Swivel, ThreeParallel, detect, free_chain
+from .structure import OffsetWrist, SphericalWrist, Swivel, ThreeParallel, detect, free_chain
 from .swivel import solve_poses as solve_swivel
 from .targets import check_lock, check_poses
 
@@ -33,8 +34,8 @@ __all__ = ["ClosedFormIK", "closed_form_ik", "solve", "solve_batch", "ClosedForm
            "closed_forms", "LOCK_PROBE", "pose_errors"]
 
 #: The kernel entry of each structure.
-_KERNELS = {SphericalWrist: solve_spherical_wrist, ThreeParallel: solve_three_parallel,
-            Swivel: solve_swivel}
+_KERNELS = {SphericalWrist: solve_spherical_wrist, OffsetWrist: solve_offset_wrist,
+            ThreeParallel: solve_three_parallel, Swivel: solve_swivel}
 
 
 class ClosedFormIK:

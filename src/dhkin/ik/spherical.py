@@ -48,7 +48,7 @@ from .vectors import (
     vector,
 )
 
-__all__ = ["spherical_pose", "solve_poses"]
+__all__ = ["spherical_pose", "wrist", "solve_poses"]
 
 
 @njit(cache=True)
@@ -71,7 +71,6 @@ def spherical_pose(tr, tt, cr, ct, w, xf, first_axes_parallel, kappa, scale, q, 
     X = add(mat_vec(tr, xf), tt)
     r1, t1 = matrix(cr[0]), vector(ct[0])
     r2, t2 = matrix(cr[1]), vector(ct[1])
-    r3, r4, r5, r6 = matrix(cr[2]), matrix(cr[3]), matrix(cr[4]), matrix(cr[5])
     a = mat_t_vec(r1, t1)
     b = r1[2]
     vc = mat_vec(r2, (w[0], w[1], 0.0))
@@ -107,25 +106,36 @@ def spherical_pose(tr, tt, cr, ct, w, xf, first_axes_parallel, kappa, scale, q, 
         mark(masks, 1, kind2)
         if kind2 == NO_ROOT:
             continue
-        inner = mat_mat(r2, rz_times(q3, r3))                  # C2r Rz(q3) C3r
         for j in range(2):
             q2 = q2a if j == 0 else q2b
             c, s = math.cos(q2), math.sin(q2)
             qq = add(mat_vec(r1, (c * v[0] - s * v[1], s * v[0] + c * v[1], v[2])), t1)
             q1, kind1 = align(X[1], X[0], qq[1], qq[0], scale)
             mark(masks, 0, kind1)
-            f4 = rz_times(q1, mat_mat(r1, rz_times(q2, inner)))  # frame before joint 4
-            n = mat_mat_t(mat_t_mat(f4, tr), r6)               # Rz(q4) C4r Rz(q5) C5r Rz(q6)
-            wa, wb, kindw = three_axes(n, r4, r5)
-            mark(masks, 3, kindw)
-            if kindw == NO_ROOT:
-                continue
-            for k in range(2):
-                wr = wa if k == 0 else wb
-                idx = 4 * i + 2 * j + k
-                q[idx, 0], q[idx, 1], q[idx, 2] = q1, q2, q3
-                q[idx, 3], q[idx, 4], q[idx, 5] = wr[0], wr[1], wr[2]
-                ok[idx] = True
+            wrist(tr, q1, q2, q3, cr, 4 * i + 2 * j, q, ok, masks)
+
+
+@njit(cache=True)
+def wrist(tr, q1, q2, q3, cr, slot, q, ok, masks):  # pragma: no cover - compiled
+    """The wrist of a spherical-wrist arm once q1, q2, q3 are known: candidates ``slot`` and
+    ``slot + 1`` of ``q`` (8, 6), ``ok`` (8,) and the wrist's flag in ``masks`` (4,).
+
+    With the frame before joint 4, ``F4 = Rz(q1) C1r Rz(q2) C2r Rz(q3) C3r`` (rotations), the
+    target rotation ``R`` gives ``F4^T R C6r^T = Rz(q4) C4r Rz(q5) C5r Rz(q6)``: a three-axis
+    problem (:func:`dhkin.ik.trig.three_axes`), two triples ``(q4, q5, q6)``.
+    """
+    r1, r2, r3 = matrix(cr[0]), matrix(cr[1]), matrix(cr[2])
+    f4 = rz_times(q1, mat_mat(r1, rz_times(q2, mat_mat(r2, rz_times(q3, r3)))))
+    n = mat_mat_t(mat_t_mat(f4, tr), matrix(cr[5]))
+    wa, wb, kind = three_axes(n, matrix(cr[3]), matrix(cr[4]))
+    mark(masks, 3, kind)
+    if kind == NO_ROOT:
+        return
+    for k in range(2):
+        wr = wa if k == 0 else wb
+        q[slot + k, 0], q[slot + k, 1], q[slot + k, 2] = q1, q2, q3
+        q[slot + k, 3], q[slot + k, 4], q[slot + k, 5] = wr[0], wr[1], wr[2]
+        ok[slot + k] = True
 
 
 @njit(cache=True)

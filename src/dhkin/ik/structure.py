@@ -7,11 +7,14 @@ around them (:func:`free_chain`), leaving ``m`` free joints. Everything here is 
 in *P-local* coordinates (the frame ``P``, in which axis 1 is the z axis) and computed once
 per robot.
 
-All three structures are read off the joint axes at q = 0 (:func:`frames_at_zero`): which
+All four structures are read off the joint axes at q = 0 (:func:`frames_at_zero`): which
 axes meet, which are parallel. Each gives a frozen dataclass of named constants (lengths in
 metres, angles in radians) that its kernel needs:
 
-* :class:`SphericalWrist`: axes 4, 5, 6 meet in the wrist centre X (6 free joints);
+* :class:`SphericalWrist`: axes 4, 5, 6 meet in the wrist centre X and joints 1 and 2
+  decouple (6 free joints);
+* :class:`OffsetWrist`: axes 4, 5, 6 meet in X and axes 2 and 3 are parallel (6 free
+  joints; the industrial arms with shoulder, elbow and lateral offsets);
 * :class:`ThreeParallel`: axes 2, 3, 4 parallel, axes 5 and 6 meet (6 free joints);
 * :class:`Swivel`: axes 1, 2, 3 meet in the shoulder S and 5, 6, 7 in the wrist W (7).
 
@@ -38,8 +41,8 @@ from ..spatial import nearest_point_to_lines, point_in_frame, rigid_inverse, scr
 from ..tolerances import IK_LENGTH, IK_MEET, PARALLEL, ZERO, length_tolerance
 
 __all__ = ["chain_constants", "FreeChain", "free_chain", "frames_at_zero", "SphericalWrist",
-           "ThreeParallel", "Swivel", "find_spherical_wrist", "find_three_parallel",
-           "find_swivel", "detect"]
+           "OffsetWrist", "ThreeParallel", "Swivel", "find_spherical_wrist", "find_offset_wrist",
+           "find_three_parallel", "find_swivel", "detect"]
 
 
 def chain_constants(robot: DHTable) -> tuple[np.ndarray, np.ndarray]:
@@ -164,7 +167,7 @@ def _on_z(height: float) -> np.ndarray:
     return np.array([0.0, 0.0, height, 1.0])
 
 
-# ----- the three structures ------------------------------------------------------------------
+# ----- the structures -------------------------------------------------------------------------
 
 
 @dataclass(frozen=True)
@@ -188,6 +191,29 @@ class SphericalWrist:
     def kernel_arguments(self) -> tuple:
         """The constants in the order the kernel takes them (the fields, in order)."""
         return self.wrist_in_3, self.wrist_in_flange, self.first_axes_parallel, self.kappa
+
+
+@dataclass(frozen=True)
+class OffsetWrist:
+    """Constants of a 6R arm with a spherical wrist (axes 4, 5, 6 meet in X) on axes 2 and 3
+    parallel, axis 1 not parallel to them: the industrial arm with a shoulder offset, an
+    elbow offset and a lateral offset (KUKA, ABB, Fanuc, Staubli; the ortho-parallel class of
+    Brandstoetter et al. 2014, here without the need for axis 1 to be orthogonal).
+
+    ``wrist_in_3`` (3,) and ``wrist_in_flange`` (3,): X as in :class:`SphericalWrist`;
+    ``lateral``: the height (m) of X along axis 2 in the frame before joint 2, a constant of
+    the arm (the lateral offset ``b`` of OPW; X stays in the plane of the arm, which is
+    perpendicular to axis 2 at that height).
+    """
+
+    method: ClassVar[str] = "offset-wrist"
+    wrist_in_3: np.ndarray
+    wrist_in_flange: np.ndarray
+    lateral: float
+
+    def kernel_arguments(self) -> tuple:
+        """The constants in the order the kernel takes them (the fields, in order)."""
+        return self.wrist_in_3, self.wrist_in_flange, self.lateral
 
 
 @dataclass(frozen=True)
@@ -233,31 +259,53 @@ class Swivel:
         return self.wrist_in_flange, self.shoulder, self.shoulder_in_4, self.wrist_in_4
 
 
-def find_spherical_wrist(chain: FreeChain) -> SphericalWrist:
-    """The :class:`SphericalWrist` constants of a 6-joint free chain, or ValueError (why)."""
+def _wrist_centre(chain: FreeChain, what: str) -> tuple[np.ndarray, np.ndarray]:
+    """The wrist centre X of a 6-joint free chain whose axes 4, 5, 6 meet: ``(w, xf)``, X in
+    the frame of joint 3 after its rotation and in the flange frame (both (3,), metres), or
+    ValueError naming ``what`` (the structure being checked)."""
     c, scale, j = chain.constants, chain.scale, chain.joint_number
     frames = frames_at_zero(c)
-    x = _meeting_point(frames[3], frames[4], scale, f"spherical wrist: axes {j(4)} and {j(5)}")
-    _check_on_axis(x, frames[5], scale, f"spherical wrist: axis {j(6)}")
+    x = _meeting_point(frames[3], frames[4], scale, f"{what}: axes {j(4)} and {j(5)}")
+    _check_on_axis(x, frames[5], scale, f"{what}: axis {j(6)}")
     w = c[2] @ _on_z(point_in_frame(frames[3], x)[2])
     xf = rigid_inverse(c[5]) @ _on_z(point_in_frame(frames[5], x)[2])
     if np.hypot(w[0], w[1]) < length_tolerance(IK_LENGTH, scale):
-        raise ValueError(f"spherical wrist: joint {j(3)} does not move the wrist centre")
+        raise ValueError(f"{what}: joint {j(3)} does not move the wrist centre")
+    return np.ascontiguousarray(w[:3]), np.ascontiguousarray(xf[:3])
+
+
+def find_spherical_wrist(chain: FreeChain) -> SphericalWrist:
+    """The :class:`SphericalWrist` constants of a 6-joint free chain, or ValueError (why)."""
+    c, scale, j = chain.constants, chain.scale, chain.joint_number
+    w, xf = _wrist_centre(chain, "spherical wrist")
     r1, t1 = c[0][:3, :3], c[0][:3, 3]
     a, b = r1.T @ t1, r1[2, :]
     if np.hypot(b[0], b[1]) > PARALLEL:               # axes 1 and 2 not parallel
         kappa = float(a[:2] @ b[:2] / (b[:2] @ b[:2]))
         if np.linalg.norm(a[:2] - kappa * b[:2]) > length_tolerance(IK_MEET, scale):
-            raise ValueError(
-                f"spherical wrist, but joints {j(1)} and {j(2)} do not decouple (the "
-                "general case needs Pieper's quartic, not implemented)")
+            raise ValueError(f"spherical wrist, but joints {j(1)} and {j(2)} do not decouple "
+                             f"(axes {j(1)} and {j(2)} neither meet nor are parallel)")
         parallel = False
     elif np.hypot(a[0], a[1]) > length_tolerance(IK_LENGTH, scale):
         kappa, parallel = 0.0, True
     else:
         raise ValueError(f"spherical wrist, but axes {j(1)} and {j(2)} coincide")
-    return SphericalWrist(np.ascontiguousarray(w[:3]), np.ascontiguousarray(xf[:3]),
-                          parallel, kappa)
+    return SphericalWrist(w, xf, parallel, kappa)
+
+
+def find_offset_wrist(chain: FreeChain) -> OffsetWrist:
+    """The :class:`OffsetWrist` constants of a 6-joint free chain, or ValueError (why)."""
+    c, scale, j = chain.constants, chain.scale, chain.joint_number
+    w, xf = _wrist_centre(chain, "spherical wrist")   # the same words: reasons are merged
+    if np.hypot(c[1][0, 2], c[1][1, 2]) > PARALLEL:
+        raise ValueError(f"nor are axes {j(2)} and {j(3)} parallel (a spherical wrist on three "
+                         "general first axes needs Pieper's quartic, not implemented)")
+    if np.hypot(c[0][0, 2], c[0][1, 2]) < PARALLEL:
+        raise ValueError(f"spherical wrist, but axes {j(1)}, {j(2)} and {j(3)} are parallel")
+    if np.hypot(c[1][0, 3], c[1][1, 3]) < length_tolerance(IK_LENGTH, scale):
+        raise ValueError(f"spherical wrist, but axes {j(2)} and {j(3)} coincide")
+    lateral = float(c[1][2, 3] + w[2] * c[1][2, 2])
+    return OffsetWrist(w, xf, lateral)
 
 
 def find_three_parallel(chain: FreeChain) -> ThreeParallel:
@@ -302,18 +350,20 @@ def find_swivel(chain: FreeChain) -> Swivel:
                   np.ascontiguousarray(s3), np.ascontiguousarray(c4[:3]), w5)
 
 
-def detect(chain: FreeChain, swivel: bool) -> SphericalWrist | ThreeParallel | Swivel:
+def detect(chain: FreeChain,
+           swivel: bool) -> SphericalWrist | OffsetWrist | ThreeParallel | Swivel:
     """The structure of a free chain: :class:`Swivel` if ``swivel`` (7 free joints), else the
-    first of :class:`SphericalWrist`, :class:`ThreeParallel` that fits (6 free joints).
+    first of :class:`SphericalWrist`, :class:`OffsetWrist`, :class:`ThreeParallel` that fits
+    (6 free joints).
 
-    Raises ValueError listing why each structure does not fit.
+    Raises ValueError listing why each structure does not fit (each reason once).
     """
     if swivel:
         return find_swivel(chain)
     reasons = []
-    for find in (find_spherical_wrist, find_three_parallel):
+    for find in (find_spherical_wrist, find_offset_wrist, find_three_parallel):
         try:
             return find(chain)
         except ValueError as error:
             reasons.append(str(error))
-    raise ValueError("; ".join(reasons))
+    raise ValueError("; ".join(dict.fromkeys(reasons)))     # each reason once, in order
