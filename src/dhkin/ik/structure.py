@@ -42,7 +42,7 @@ from ..tolerances import IK_LENGTH, IK_MEET, PARALLEL, ZERO, length_tolerance
 
 __all__ = ["chain_constants", "FreeChain", "free_chain", "frames_at_zero", "SphericalWrist",
            "OffsetWrist", "ThreeParallel", "Swivel", "find_spherical_wrist", "find_offset_wrist",
-           "find_three_parallel", "find_swivel", "detect"]
+           "find_three_parallel", "find_swivel", "SIX_JOINT_FORMS", "detect"]
 
 
 def chain_constants(robot: DHTable) -> tuple[np.ndarray, np.ndarray]:
@@ -350,18 +350,24 @@ def find_swivel(chain: FreeChain) -> Swivel:
                   np.ascontiguousarray(s3), np.ascontiguousarray(c4[:3]), w5)
 
 
-def detect(chain: FreeChain,
-           swivel: bool) -> SphericalWrist | OffsetWrist | ThreeParallel | Swivel:
+#: The structures of 6 free joints, in the order :func:`detect` tries them, by method name.
+SIX_JOINT_FORMS = {"spherical-wrist": find_spherical_wrist, "offset-wrist": find_offset_wrist,
+                   "three-parallel": find_three_parallel}
+
+
+def detect(chain: FreeChain, swivel: bool,
+           method: str | None = None) -> SphericalWrist | OffsetWrist | ThreeParallel | Swivel:
     """The structure of a free chain: :class:`Swivel` if ``swivel`` (7 free joints), else the
     first of :class:`SphericalWrist`, :class:`OffsetWrist`, :class:`ThreeParallel` that fits
-    (6 free joints).
+    (6 free joints), or only the one named ``method`` (a key of :data:`SIX_JOINT_FORMS`).
 
     Raises ValueError listing why each structure does not fit (each reason once).
     """
     if swivel:
         return find_swivel(chain)
+    finds = SIX_JOINT_FORMS.values() if method is None else [SIX_JOINT_FORMS[method]]
     reasons = []
-    for find in (find_spherical_wrist, find_offset_wrist, find_three_parallel):
+    for find in finds:
         try:
             return find(chain)
         except ValueError as error:
