@@ -45,7 +45,7 @@ LAYERS = [
     {"_kernels", "kinematics"},
     {"jacobian"},
     {"robot"},
-    {"measures", "statics"},
+    {"measures", "statics", "inverses"},
     {"singularities"},
     {"zerosets"},
     {"ik"},

@@ -4,17 +4,16 @@ Run once (it needs EAIK, ``pip install EAIK``, the ``bench`` extra)::
 
     PYTHONPATH=src .venv/bin/python tools/eaik_reference.py
 
-For each published arm of :data:`ARMS` (standard DH files in tests/data/arms), the targets
-are ``Robot.fk`` of seeded random joint values within the limits, and of configurations at
-and near the wrist (q5 = 0, 1e-7, 1e-4 rad from it), elbow (the arm stretched, and 1e-7 rad
-from it) and shoulder (the wrist centre on axis 1) singularities (:func:`targets`). EAIK
-(Ostermeier et al. 2024, subproblem decomposition) solves each with the arm's bare DH
-table (alpha, a, d: EAIK's joint variable is the DH angle theta), and each of its exact
-solutions (not flagged least-squares) is mapped to the file's joint values ``q = sign (theta
-- offset)``. Written: per arm, the joint values (rad) whose ``Robot.fk`` is each target (EAIK's own DH
-forward kinematics is checked to give the same pose to 1e-12) and EAIK's exact solutions
-(rad, the file's joints, to 1e-12); tests/test_ik_offset.py checks that dhkin finds every
-one of them.
+For each published arm of :data:`ARMS` (standard DH files in tests/data/arms), the targets are
+``Robot.fk`` of seeded random joint values within the limits, and of configurations at and near
+the wrist (q5 = 0, 1e-7, 1e-4 rad from it), elbow (the arm stretched, and 1e-7 rad from it) and
+shoulder (the wrist centre on axis 1) singularities (:func:`targets`). EAIK (Ostermeier et al.
+2024, subproblem decomposition) solves each with the arm's bare DH table (alpha, a, d: EAIK's
+joint variable is the DH angle theta), and each of its exact solutions (not flagged
+least-squares) is mapped to the file's joint values ``q = sign (theta - offset)``. Written: per
+arm, the joint values (rad) whose ``Robot.fk`` is each target (EAIK's own DH forward kinematics
+is checked to give the same pose to 1e-12) and EAIK's exact solutions (rad, the file's joints,
+to 1e-12); tests/test_ik_offset.py checks that dhkin finds every one of them.
 """
 
 from __future__ import annotations
@@ -118,8 +117,8 @@ def main() -> None:
             "arms": {}}
     for name in ARMS:
         robot = dhkin.load_robot(str(ROOT / "tests" / "data" / "arms" / f"{name}.yaml"))
-        values = lambda key: np.array([float(getattr(j, key)) for j in robot.joints])  # noqa: E731
-        solver = DhRobot(values("alpha"), values("a"), values("d"))
+        solver = DhRobot(*(np.array([float(getattr(j, key)) for j in robot.joints])
+                           for key in ("alpha", "a", "d")))
         q, labels = targets(robot, rng)
         arm = {"family": solver.getKinematicFamily(), "targets": q.tolist(), "labels": labels,
                "solutions": [eaik_solutions(robot, solver, row) for row in q]}

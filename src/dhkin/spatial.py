@@ -222,7 +222,7 @@ def pose_deviation(current, target) -> tuple[np.ndarray, np.ndarray]:
     ``position`` is the largest coordinate difference of the origins (m), ``rotation`` the
     largest difference of the rotation-matrix entries (dimensionless). The closed-form IK
     accepts a solution when both are within :data:`dhkin.tolerances.IK_POSE` (its compiled
-    twin is :func:`dhkin.ik.finish.fk_error`), and :func:`dhkin.redundancy.numeric_ik` stops
+    twin is :func:`dhkin.ik.finish.fk_error`), and :func:`dhkin.ik.numeric.numeric_ik` stops
     on them.
 
     >>> shifted = np.eye(4); shifted[1, 3] = -0.25

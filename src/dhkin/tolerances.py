@@ -269,11 +269,17 @@ IK_BRANCH = 1e-6
 
 # --- redundancy resolution and numeric inverse kinematics (dhkin.redundancy) ----------------
 
-__all__ += ["PINV_RCOND", "NUMERIC_IK"]
+__all__ += ["PINV_RCOND", "NUMERIC_IK", "NUMERIC_SAME"]
 
 #: The pseudoinverse treats the singular values below this times the largest as zero.
 PINV_RCOND = 1e-12
 
-#: :func:`dhkin.redundancy.numeric_ik` has converged when every coordinate of the position
+#: :func:`dhkin.ik.numeric.numeric_ik` has converged when every coordinate of the position
 #: is within this (m) and every rotation-matrix entry within this of the target.
 NUMERIC_IK = 1e-10
+
+#: Two solutions of :func:`dhkin.ik.numeric.numeric_solve` (from different starts) are the
+#: same when every joint differs by less than this (rad, modulo 2 pi): a converged solution
+#: is determined to about ``NUMERIC_IK / sigma_min(J)``, far coarser than
+#: :data:`IK_SAME` near a singularity.
+NUMERIC_SAME = 1e-6

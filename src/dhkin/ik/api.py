@@ -22,16 +22,31 @@ from ..spatial import pose_deviation
 from ..tolerances import RELATIVE_RANK
 from .finish import MAX_SOLUTIONS
 from .flags import COUNT, is_singular
+from .numeric import numeric_solve
 from .offset import solve_poses as solve_offset_wrist
 from .parallel import solve_poses as solve_three_parallel
 from .results import IKBatch, IKResult, notes
 from .spherical import solve_poses as solve_spherical_wrist
-from .structure import OffsetWrist, SphericalWrist, Swivel, ThreeParallel, detect, free_chain
+from .structure import (
+    NUMERIC_HINT,
+    SIX_JOINT_FORMS,
+    OffsetWrist,
+    SphericalWrist,
+    Swivel,
+    ThreeParallel,
+    detect,
+    free_chain,
+)
 from .swivel import solve_poses as solve_swivel
 from .targets import check_lock, check_poses
 
 __all__ = ["ClosedFormIK", "closed_form_ik", "solve", "solve_batch", "ClosedForm",
-           "closed_forms", "LOCK_PROBE", "pose_errors"]
+           "closed_forms", "LOCK_PROBE", "pose_errors", "METHODS"]
+
+#: The values of ``method`` that :func:`solve` takes: None (the closed form that fits),
+#: one closed form by name, or ``"numeric"`` (:func:`dhkin.ik.numeric.numeric_solve`).
+METHODS = (None, *SIX_JOINT_FORMS, "numeric")
+
 
 #: The kernel entry of each structure.
 _KERNELS = {SphericalWrist: solve_spherical_wrist, OffsetWrist: solve_offset_wrist,
@@ -54,6 +69,10 @@ class ClosedFormIK:
         Joints held fixed; the rest must form a covered 6R arm.
     swivel : bool
         Solve a 7R arm by the swivel angle (the arm needs a spherical shoulder and wrist).
+    method : str, optional
+        One six-joint closed form by name (``"spherical-wrist"``, ``"offset-wrist"``,
+        ``"three-parallel"``) instead of the first that fits: an arm of two forms (a Puma
+        560 is also an offset-wrist arm) can be solved by either.
 
     Attributes: ``robot`` (the robot it was built for, or an equal table: solvers are
     cached per table), ``arm`` (the robot's name), ``lock`` (the checked dict), ``swivel``,
@@ -63,7 +82,8 @@ class ClosedFormIK:
     numbers of the free joints) and ``names`` (the robot's joint names).
     """
 
-    def __init__(self, robot: Robot, lock: dict | None = None, swivel: bool = False):
+    def __init__(self, robot: Robot, lock: dict | None = None, swivel: bool = False,
+                 method: str | None = None):
         self.robot = robot
         self.arm = robot.name
         self.lock = check_lock(lock, robot.n, robot.name)
@@ -79,16 +99,18 @@ class ClosedFormIK:
             self.structure = detect(self.chain, swivel=True)
         elif m == 7:
             raise ValueError(f"{robot.name} is redundant (7 joints): give lock={{joint: "
-                             "value}} to fix one joint, or swivel=angle (rad) to choose the "
-                             "self-motion")
+                             "value} to fix one joint, swivel=angle (rad) to choose the "
+                             'self-motion, or method="numeric" for a sample of it')
         elif m != 6:
             raise ValueError(f"{robot.name}: closed-form IK needs 6 free joints, got {m} "
                              f"({n} joints, {len(self.lock)} locked)")
         else:
             try:
-                self.structure = detect(self.chain, swivel=False)
+                self.structure = detect(self.chain, False, method)
             except ValueError as error:
-                raise ValueError(f"{robot.name}: no closed-form IK for this arm ({error})"
+                hint = NUMERIC_HINT if method is None else ""
+                form = "closed-form IK" if method is None else f"{method} closed form"
+                raise ValueError(f"{robot.name}: no {form} for this arm ({error}){hint}"
                                  ) from None
         self.method = self.structure.method
         self.joint_numbers = tuple(int(j) + 1 for j in self.chain.joints)
@@ -159,25 +181,39 @@ class ClosedFormIK:
 
 
 @per_table(maxsize=64)
-def _solver(robot: Robot, lock: tuple, swivel: bool) -> ClosedFormIK:
+def _solver(robot: Robot, lock: tuple, swivel: bool, method: str | None) -> ClosedFormIK:
     """The :class:`ClosedFormIK` of ``robot`` for a checked lock as sorted ``(joint, value)``
     pairs, cached by :func:`dhkin.model.cache.per_table`."""
-    return ClosedFormIK(robot, dict(lock), swivel)
+    return ClosedFormIK(robot, dict(lock), swivel, method)
 
 
-def closed_form_ik(robot: Robot, lock: dict | None = None, swivel: bool = False) -> ClosedFormIK:
-    """A cached :class:`ClosedFormIK` for ``robot`` (and ``lock``/``swivel``).
+def _check_method(method, closed_only: bool = False) -> None:
+    """ValueError unless ``method`` is one of :data:`METHODS` (``"numeric"`` excluded with
+    ``closed_only``)."""
+    allowed = METHODS[:-1] if closed_only else METHODS
+    if isinstance(method, str) and method in allowed or method is None:
+        return
+    names = ", ".join(repr(m) for m in allowed)
+    raise ValueError(f"method must be one of {names}, got {method!r}")
 
-    The lock is checked here (once per call); the cache key is the table and the checked
-    lock. An arm that is not covered raises ValueError on every call (nothing is cached).
+
+def closed_form_ik(robot: Robot, lock: dict | None = None, swivel: bool = False,
+                   method: str | None = None) -> ClosedFormIK:
+    """A cached :class:`ClosedFormIK` for ``robot`` (and ``lock``/``swivel``/``method``).
+
+    The lock is checked here (once per call); the cache key is the table, the checked lock
+    and the method. An arm that is not covered raises ValueError on every call (nothing is
+    cached).
     """
+    _check_method(method, closed_only=True)
     checked = check_lock(lock, robot.n, robot.name)
-    return _solver(robot, tuple(sorted(checked.items())), bool(swivel))
+    return _solver(robot, tuple(sorted(checked.items())), bool(swivel), method)
 
 
 def solve(robot: Robot, pose, lock: dict | None = None, swivel: float | None = None,
-          within_limits: bool = False) -> IKResult:
-    """Every closed-form solution ``q`` (radians) with ``robot.fk(q) = pose``.
+          within_limits: bool = False, method: str | None = None) -> IKResult:
+    """Every closed-form solution ``q`` (radians) with ``robot.fk(q) = pose``, or (with
+    ``method="numeric"``) the solutions a numeric search finds.
 
     Parameters
     ----------
@@ -192,21 +228,38 @@ def solve(robot: Robot, pose, lock: dict | None = None, swivel: float | None = N
         (see :func:`swivel_angle`).
     within_limits : bool
         Keep only solutions inside the joint limits (after 2 pi wrapping).
+    method : str, optional
+        None: the closed form that fits the arm; a closed form by name (see
+        :class:`ClosedFormIK`); ``"numeric"``: :func:`dhkin.ik.numeric.numeric_solve` with
+        its default starts and seed, for arms with no closed form (any arm; no
+        ``lock`` or ``swivel``), whose set of solutions may be incomplete.
 
     Returns
     -------
     IKResult
         ``solutions`` (k, n), ``singular``, ``violations`` (k, n), ``notes``, ...
 
-    Raises ValueError for arms not covered (with the reason), bad locks and non-rigid poses.
+    Raises ValueError for arms not covered (with the reason, and the hint to use
+    ``method="numeric"``), bad locks, methods and non-rigid poses.
     """
-    return closed_form_ik(robot, lock, swivel is not None).solve(pose, swivel, within_limits)
+    _check_method(method)
+    if method == "numeric":
+        if lock is not None or swivel is not None:
+            raise ValueError('method="numeric" solves the whole arm: give no lock or swivel')
+        return numeric_solve(robot, pose, within_limits=within_limits)
+    solver = closed_form_ik(robot, lock, swivel is not None, method)
+    return solver.solve(pose, swivel, within_limits)
 
 
 def solve_batch(robot: Robot, poses, lock: dict | None = None, swivel=None,
-                within_limits: bool = False) -> IKBatch:
-    """:func:`solve` for N poses ``(N, 4, 4)`` at once (``swivel`` scalar or (N,))."""
-    solver = closed_form_ik(robot, lock, swivel is not None)
+                within_limits: bool = False, method: str | None = None) -> IKBatch:
+    """:func:`solve` for N poses ``(N, 4, 4)`` at once (``swivel`` scalar or (N,)), by a
+    closed form (``method`` None or a closed form's name; the numeric search is one pose at
+    a time, :func:`solve`)."""
+    if method == "numeric":
+        raise ValueError('solve_batch is the closed form; method="numeric" solves one pose at '
+                         "a time (dhkin.ik.solve)")
+    solver = closed_form_ik(robot, lock, swivel is not None, method)
     return solver.solve_batch(poses, swivel, within_limits)
 
 

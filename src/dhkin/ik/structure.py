@@ -40,9 +40,15 @@ from ..model.dh import DHTable
 from ..spatial import nearest_point_to_lines, point_in_frame, rigid_inverse, screw_z
 from ..tolerances import IK_LENGTH, IK_MEET, PARALLEL, ZERO, length_tolerance
 
-__all__ = ["chain_constants", "FreeChain", "free_chain", "frames_at_zero", "SphericalWrist",
-           "OffsetWrist", "ThreeParallel", "Swivel", "find_spherical_wrist", "find_offset_wrist",
-           "find_three_parallel", "find_swivel", "SIX_JOINT_FORMS", "detect"]
+__all__ = ["NUMERIC_HINT", "chain_constants", "FreeChain", "free_chain", "frames_at_zero",
+           "SphericalWrist", "OffsetWrist", "ThreeParallel", "Swivel", "find_spherical_wrist",
+           "find_offset_wrist", "find_three_parallel", "find_swivel", "SIX_JOINT_FORMS",
+           "detect"]
+
+
+#: How the refusal of an arm with no closed form ends: what to do instead.
+NUMERIC_HINT = ("; solve it numerically with method=\"numeric\" (dhkin ik --numeric), "
+                "which finds solutions but may miss some")
 
 
 def chain_constants(robot: DHTable) -> tuple[np.ndarray, np.ndarray]:
@@ -59,7 +65,7 @@ def chain_constants(robot: DHTable) -> tuple[np.ndarray, np.ndarray]:
     if robot.prismatic.any():
         joints = ", ".join(str(k + 1) for k in np.flatnonzero(robot.prismatic))
         raise ValueError(f"{robot.name}: closed-form IK covers revolute arms only "
-                         f"(joint {joints} is prismatic)")
+                         f"(joint {joints} is prismatic){NUMERIC_HINT}")
     return robot.chain.constant_transforms()
 
 

@@ -5,19 +5,22 @@ A task twist ``x_dot = [v; omega]`` (m/s, rad/s, base frame, the rows of
 arm (n > 6) adds a secondary objective in the null space, which moves the joints without
 moving the tool. One module per concept:
 
-* :mod:`~dhkin.redundancy.inverses`: the generalised inverses (pseudoinverse, weighted
-  pseudoinverse, damped least squares with a constant or an adaptive damping) and the joint
-  rates they give (:func:`joint_rates`);
+* :mod:`dhkin.inverses` (a module of its own, below :mod:`dhkin.ik`, which uses it too):
+  the generalised inverses (pseudoinverse, weighted pseudoinverse, damped least squares
+  with a constant or an adaptive damping) and the joint rates they give
+  (:func:`joint_rates`);
 * :mod:`~dhkin.redundancy.objectives`: the null-space objectives (joint-limit avoidance,
   manipulability);
 * :mod:`~dhkin.redundancy.tracking`: resolved-rate steps and the closed-loop tracking of a
   task-space trajectory (:func:`track`, :func:`damping_sweep`);
-* :mod:`~dhkin.redundancy.iterative`: the iterative IK :func:`numeric_ik` that the
-  closed-form :mod:`dhkin.ik` is compared against;
+* :mod:`dhkin.ik.numeric`: the iterative IK :func:`numeric_ik` that the closed-form
+  :mod:`dhkin.ik` is compared against (its home is the IK, whose ``method="numeric"``
+  restarts it from many configurations);
 * :mod:`~dhkin.redundancy.swivel`: the self-motion circle of a 7-joint arm
   (:func:`swivel_circle`).
 
-Every public name is importable from ``dhkin.redundancy`` itself. The book's example
+Every public name is importable from ``dhkin.redundancy`` itself (those of
+:mod:`dhkin.inverses` and :func:`numeric_ik` too). The book's example
 trajectories are built by :mod:`dhkin.book.trajectories`.
 
 Shapes: ``q`` (n,), ``J`` (6, n), twists (6,), poses (4, 4); angles in radians, lengths in
@@ -37,7 +40,8 @@ Planning and Control*, Springer 2009, sections 3.5-3.7; J. Haviland and P. Corke
 "Manipulator differential kinematics, part II", IEEE RAM 2023 (the Jacobian derivative).
 """
 
-from .inverses import (
+from ..ik.numeric import NumericIKResult, numeric_ik
+from ..inverses import (
     METHODS,
     adaptive_damping,
     damped_pinv,
@@ -47,7 +51,6 @@ from .inverses import (
     task_sigma_min,
     weighted_pinv,
 )
-from .iterative import NumericIKResult, numeric_ik
 from .objectives import SECONDARY, joint_limit_cost, joint_limit_gradient, secondary_rates
 from .swivel import SwivelCircle, swivel_circle
 from .tracking import (

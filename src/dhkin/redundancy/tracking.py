@@ -20,12 +20,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..inverses import joint_rates, null_space_projector, pinv, task_sigma_min
 from ..jacobian import compiled_jacobian
 from ..kinematics import compiled_fk
 from ..measures import manipulability
 from ..robot import Robot
 from ..spatial import pose_error
-from .inverses import joint_rates, null_space_projector, pinv, task_sigma_min
 from .objectives import secondary_rates
 
 __all__ = ["resolved_rate_step", "null_space_step", "Tracking", "track", "DampingSweep",

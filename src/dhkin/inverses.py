@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..tolerances import PINV_RCOND
+from .tolerances import PINV_RCOND
 
 __all__ = ["METHODS", "pinv", "weighted_pinv", "damped_pinv", "task_sigma_min",
            "adaptive_damping", "null_space_projector", "joint_rates"]
