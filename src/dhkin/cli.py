@@ -333,14 +333,18 @@ def _ik(robot: Robot, args) -> int:
     swivel = None if args.swivel is None else float(np.radians(args.swivel))
     if swivel is not None and not np.isfinite(swivel):
         raise ValueError("--swivel must be a finite angle (degrees)")
+    if args.numeric and (lock is not None or swivel is not None):
+        raise ValueError("--numeric solves the whole arm: give no --lock or --swivel")
     swivel_from_target = False
-    if robot.n == 7 and lock is None and swivel is None:
+    if robot.n == 7 and lock is None and swivel is None and not args.numeric:
         if source_q is None:
             raise ValueError(f"{robot.name} is redundant (7 joints): give --swivel DEG (the "
-                             "elbow's swivel angle) or --lock J=DEG (hold one joint)")
+                             "elbow's swivel angle), --lock J=DEG (hold one joint) or "
+                             "--numeric (a sample of the self-motion)")
         swivel = float(swivel_angle(robot, source_q))
         swivel_from_target = True
-    result = solve(robot, pose, lock=lock, swivel=swivel, within_limits=args.within_limits)
+    result = solve(robot, pose, lock=lock, swivel=swivel, within_limits=args.within_limits,
+                   method="numeric" if args.numeric else None)
     degrees = np.degrees(result.solutions)
     if args.json:
         print(json.dumps({
@@ -357,7 +361,8 @@ def _ik(robot: Robot, args) -> int:
                           "rotation": float(result.errors[:, 1].max(initial=0.0))},
         }))
         return 0
-    print(f"Inverse kinematics of {robot.name} ({result.method} closed form): "
+    how = "numeric search" if args.numeric else f"{result.method} closed form"
+    print(f"Inverse kinematics of {robot.name} ({how}): "
           f"{len(result)} solution{'s' if len(result) != 1 else ''}"
           f"{', SINGULAR target' if result.singular else ''}")
     print("target T (flange in the base frame, metres):")
@@ -488,7 +493,8 @@ def build_parser() -> argparse.ArgumentParser:
                         + TASK_HELP)
     p.add_argument("--json", action="store_true",
                    help='print {"task": [...], "factors": [...], "sigma_min": s, "notes": [...]}')
-    p = command("ik", "every closed-form inverse kinematics solution, in degrees")
+    p = command("ik", "every closed-form inverse kinematics solution, in degrees (with "
+                      "--numeric: those a numeric search finds)")
     target = p.add_mutually_exclusive_group(required=True)
     target.add_argument("--target-of", nargs="+", type=float, metavar="DEG",
                         help="solve for the pose that fk gives at these joint angles (degrees)")
@@ -502,6 +508,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "(7-joint arms; default with --target-of: that configuration's)")
     p.add_argument("--within-limits", action="store_true",
                    help="keep only solutions inside every joint limit")
+    p.add_argument("--numeric", action="store_true",
+                   help="for arms with no closed form: damped least squares from 64 seeded "
+                        "random starts, the distinct solutions found, each checked by fk "
+                        "(the set may be incomplete)")
     p.add_argument("--json", action="store_true",
                    help='print {"solutions": [[deg, ...], ...], "singular": bool, ...}')
     return parser

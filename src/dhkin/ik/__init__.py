@@ -84,6 +84,7 @@ Springer 2009, section 2.12.
 
 from .api import (
     LOCK_PROBE,
+    METHODS,
     ClosedForm,
     ClosedFormIK,
     closed_form_ik,
@@ -93,6 +94,7 @@ from .api import (
     solve_batch,
 )
 from .finish import MAX_SOLUTIONS
+from .numeric import NUMERIC_SEED, NUMERIC_STARTS, numeric_solve
 from .results import IKBatch, IKResult
 from .selfmotion import SwivelPoints, self_motion, swivel_angle, swivel_points
 from .structure import chain_constants
@@ -114,4 +116,8 @@ __all__ = [
     "chain_constants",
     "pose_errors",
     "MAX_SOLUTIONS",
+    "METHODS",
+    "numeric_solve",
+    "NUMERIC_STARTS",
+    "NUMERIC_SEED",
 ]
