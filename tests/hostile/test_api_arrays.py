@@ -176,3 +176,52 @@ def test_solve_with_a_huge_translation_has_no_solution():
     pose[:3, 3] = 1e300
     result = ik.solve(PUMA, pose)
     assert len(result) == 0
+
+
+# --- ik.solve(method=...) and the numeric search (issue 22) ---------------------------------
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"method": "bogus"}, "method must be one of"),
+    ({"method": 3}, "method must be one of"),
+    ({"method": ""}, "method must be one of"),
+    ({"method": "swivel"}, "method must be one of"),
+    ({"method": "three-parallel"}, "no three-parallel closed form"),
+    ({"method": "numeric", "lock": {1: 0.0}}, "no lock or swivel"),
+    ({"method": "numeric", "swivel": 0.1}, "no lock or swivel"),
+])
+def test_solve_refuses_bad_methods(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        ik.solve(PUMA, PUMA.fk(np.full(6, 0.2)), **kwargs)
+
+
+@pytest.mark.parametrize(("pose", "match"), [
+    (np.full((4, 4), np.nan), "non-finite"),
+    (np.zeros((0, 4, 4)), "one 4x4 pose"),
+    (np.zeros((2, 4, 4)) + np.eye(4), "one 4x4 pose"),
+    (np.eye(3), "shape"),
+    ("text", "4x4"),
+    (np.diag([1.0, 1.0, 2.0, 1.0]), "not orthonormal"),
+])
+def test_numeric_search_refuses_bad_poses(pose, match):
+    with pytest.raises(ValueError, match=match):
+        ik.solve(PUMA, pose, method="numeric")
+
+
+@pytest.mark.parametrize("starts", [0, -1, True, 1.5, "8", None])
+def test_numeric_search_refuses_bad_starts(starts):
+    with pytest.raises(ValueError, match="starts must be a positive integer"):
+        ik.numeric_solve(PUMA, PUMA.fk(np.full(6, 0.2)), starts=starts)
+
+
+def test_solve_batch_refuses_the_numeric_search():
+    with pytest.raises(ValueError, match="one pose at a time"):
+        ik.solve_batch(PUMA, PUMA.fk(np.full((2, 6), 0.2)), method="numeric")
+
+
+def test_numeric_search_of_an_unreachable_pose_is_empty():
+    pose = PUMA.fk(np.full(6, 0.2))
+    pose[0, 3] += 5.0
+    result = ik.numeric_solve(PUMA, pose, starts=4)
+    assert len(result) == 0 and result.solutions.shape == (0, 6)
+    assert result.errors.shape == (0, 2) and "found 0 distinct solutions" in result.notes[0]

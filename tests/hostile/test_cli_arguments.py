@@ -169,3 +169,48 @@ def test_huge_pose_prints_in_scientific_form(tmp_path, capsys):
     code, out, err = run(capsys, "ik", "puma560", "--pose", str(path))
     assert code == 0 and "1.000000e+308" in out and "no solution" in out
     assert max(len(line) for line in out.splitlines()) < 120
+
+
+# --- dhkin ik --numeric (issue 22) -----------------------------------------------------------
+
+#: One arm of each kind: a closed form (6R), no closed form (6R), redundant (7R), planar
+#: (2R), with a prismatic joint (the Stanford arm).
+NUMERIC_ARMS = {"puma560": 6, "wam7": 7, "planar2r": 2,
+                str(ROOT / "tests" / "data" / "arms" / "kinova_jaco2_6dof.yaml"): 6,
+                str(ROOT / "tests" / "data" / "arms" / "stanford.yaml"): 6}
+
+
+@pytest.mark.parametrize("robot", list(NUMERIC_ARMS), ids=lambda r: Path(r).stem)
+@pytest.mark.parametrize("bad", [[], ["nan"], ["inf"], ["1e999"], ["x"], "short", "long",
+                                 ["--lock", "1=0"], ["--swivel", "10"], ["--pose"]],
+                         ids=str)
+def test_numeric_refuses_bad_input_in_one_line(refused, robot, bad):
+    n = NUMERIC_ARMS[robot]
+    angles = ["0.1"] * n
+    if bad == "short":
+        extra = ["--target-of", *angles[:-1]]
+    elif bad == "long":
+        extra = ["--target-of", *angles, "0.1"]
+    elif bad and bad[0].startswith("--"):
+        extra = ["--target-of", *angles, *bad]
+    else:
+        extra = ["--target-of", *bad, *angles[1:]] if bad else ["--target-of"]
+    refused("ik", robot, "--numeric", *extra)
+
+
+@pytest.mark.parametrize("robot", list(NUMERIC_ARMS), ids=lambda r: Path(r).stem)
+def test_numeric_solves_every_arm_kind(capsys, robot):
+    """Every kind of arm is solved, with the note that the set may be incomplete."""
+    angles = ["10", "20", "30", "40", "50", "60", "70"][:NUMERIC_ARMS[robot]]
+    code = main(["ik", robot, "--numeric", "--target-of", *angles])
+    out, err = capsys.readouterr()
+    assert code == 0 and err == "" and "(numeric search)" in out
+    assert "may be incomplete" in out
+
+
+def test_numeric_pose_file_refusals(refused, tmp_path):
+    empty, nan = tmp_path / "empty.json", tmp_path / "nan.json"
+    empty.write_text("")
+    nan.write_text("[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,NaN]]")
+    for path in (empty, nan, tmp_path / "missing.json"):
+        refused("ik", "puma560", "--numeric", "--pose", str(path))
