@@ -3,7 +3,7 @@
 Given a flange pose ``T`` (4x4, metres, in the world frame of :meth:`Robot.fk`), find every
 joint vector ``q`` (radians) with ``fk(q) = T``. Three structures are solved exactly, each
 derived from the robot's own DH table (no numbers are hard-coded), and each returns up to 8
-solutions:
+solutions (four structures, and a numeric search for the arms of none):
 
 ``spherical-wrist`` (6R; WAM-6, Puma 560, WAM-7 with one joint locked)
     Pieper's decoupling. The last three axes meet in the wrist centre ``X``, which is fixed
@@ -16,6 +16,14 @@ solutions:
     other gives ``q2`` (two roots); ``q1`` is then an angle difference. The wrist angles
     follow from ``R_3^T R``, solved as a generic three-axis (Euler-type) problem with two
     roots. 2 x 2 x 2 = 8.
+``offset-wrist`` (6R; KUKA KR, ABB IRB, Fanuc M-10iA: the industrial arms)
+    A spherical wrist on axes 2 and 3 parallel, with any shoulder offset a1, elbow offset
+    and lateral offset (the OPW class of Brandstoetter et al. 2014, without its need for
+    axis 1 to be orthogonal to axis 2), derived step by step in :mod:`~dhkin.ik.offset`: the
+    wrist centre ``X`` from ``T``; ``q1`` from the lateral offset (X stays at a fixed height
+    along axis 2: two roots, shoulder front and back); ``q3`` by the law of cosines in the
+    arm plane (two roots, elbow up and down); ``q2`` turns the arm onto X; the wrist as for
+    ``spherical-wrist`` (two roots, the wrist flip). 2 x 2 x 2 = 8.
 ``three-parallel`` (6R; UR5, OUR)
     The UR solution (Hawkins 2013), written for any DH table with axes 2, 3 and 4 parallel
     and axes 5 and 6 meeting. The point ``Y`` where axes 5 and 6 meet is fixed in the flange
@@ -31,6 +39,12 @@ solutions:
     and wrist angles then come from two three-axis rotation problems (two roots each).
     2 x 2 x 2 = 8 for each ``psi``.
 
+Arms of none of them (a curved wrist, a general 6R, a prismatic joint) are refused with the
+structure found and the hint ``method="numeric"`` (``dhkin ik --numeric``):
+:func:`numeric_solve` runs damped least squares from seeded random starts and returns the
+distinct solutions it finds, each verified like a closed-form one, with a note that the set
+may be incomplete. An arm of two forms can be solved by either, ``method="offset-wrist"``.
+
 A 7-joint arm can also be reduced to a 6R arm by locking one joint, ``lock={3: value}``
 (1-based joint number, radians); the reduced chain is re-analysed, so any joint whose locking
 leaves a covered structure works.
@@ -45,13 +59,16 @@ The package, in the order of a solve:
 * :mod:`~dhkin.ik.targets`: the target poses and the lock are checked;
 * :mod:`~dhkin.ik.structure`: the chain as ``P Rz C``, locked joints merged, and which
   structure it has (found once per robot from the axes at q = 0; named constants);
-* :mod:`~dhkin.ik.spherical`, :mod:`~dhkin.ik.parallel`, :mod:`~dhkin.ik.swivel`: one
-  compiled kernel per structure, built on :mod:`~dhkin.ik.trig` (``a cos x + b sin x = c``
-  and the three-axis rotation problem) and :mod:`~dhkin.ik.vectors` (tuple algebra);
+* :mod:`~dhkin.ik.spherical`, :mod:`~dhkin.ik.offset`, :mod:`~dhkin.ik.parallel`,
+  :mod:`~dhkin.ik.swivel`: one compiled kernel per structure, built on :mod:`~dhkin.ik.trig`
+  (``a cos x + b sin x = c`` and the three-axis rotation problem) and
+  :mod:`~dhkin.ik.vectors` (tuple algebra);
 * :mod:`~dhkin.ik.finish`: full vectors, wrapping, limits, the forward-kinematics check,
   duplicates; :mod:`~dhkin.ik.flags` and :mod:`~dhkin.ik.results`: what is reported;
 * :mod:`~dhkin.ik.api`: :func:`solve`, :func:`solve_batch`, :class:`ClosedFormIK`, which
   arms are covered and how (:func:`closed_forms`), the check :func:`pose_errors`;
+* :mod:`~dhkin.ik.numeric`: the iterative IK :func:`~dhkin.ik.numeric.numeric_ik` and
+  :func:`numeric_solve`;
 * :mod:`~dhkin.ik.selfmotion`: the swivel geometry of a 7-joint arm
   (:func:`swivel_points`), :func:`swivel_angle`, :func:`self_motion`.
 
@@ -78,8 +95,10 @@ References: D. L. Pieper, "The kinematics of manipulators under computer control
 thesis, Stanford 1968; K. P. Hawkins, "Analytic inverse kinematics for the Universal Robots
 UR-5/UR-10 arms", Georgia Tech technical report, 2013; G. K. Singh and J. Claassens, "An
 analytical solution for the inverse kinematics of a redundant 7DoF manipulator with link
-offsets", IROS 2010; B. Siciliano et al., *Robotics: Modelling, Planning and Control*,
-Springer 2009, section 2.12.
+offsets", IROS 2010; M. Brandstoetter, A. Angerer and M. Hofbaur, "An analytical solution of
+the inverse kinematics problem of industrial serial manipulators with an ortho-parallel basis
+and a spherical wrist", Austrian Robotics Workshop 2014; B. Siciliano et al., *Robotics:
+Modelling, Planning and Control*, Springer 2009, section 2.12.
 """
 
 from .api import (

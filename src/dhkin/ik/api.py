@@ -5,9 +5,10 @@ covered (:func:`closed_forms`) and the check of a solution (:func:`pose_errors`)
 Conventions: ``q`` in radians, target poses 4x4 in metres in the world frame (exactly what
 :meth:`dhkin.Robot.fk` returns, base and tool included), locks
 ``{joint number (1-based): value (rad)}``. A solve is one call of the structure's compiled
-kernel entry (``solve_poses`` of :mod:`dhkin.ik.spherical`, :mod:`~dhkin.ik.parallel` or
-:mod:`~dhkin.ik.swivel`): per target, its pose kernel finds the candidates and
-:func:`dhkin.ik.finish.keep_pose` keeps the solutions.
+kernel entry (``solve_poses`` of :mod:`dhkin.ik.spherical`, :mod:`~dhkin.ik.offset`,
+:mod:`~dhkin.ik.parallel` or :mod:`~dhkin.ik.swivel`): per target, its pose kernel finds the
+candidates and :func:`dhkin.ik.finish.keep_pose` keeps the solutions. ``method="numeric"``
+runs :func:`dhkin.ik.numeric.numeric_solve` instead.
 """
 
 from __future__ import annotations
@@ -273,8 +274,9 @@ LOCK_PROBE = 0.4
 @dataclass(frozen=True)
 class ClosedForm:
     """One way the closed form solves an arm: its ``method`` (``"spherical-wrist"``,
-    ``"three-parallel"`` or ``"swivel"``), the 1-based joint ``lock_joint`` held fixed (or
-    None) and whether the self-motion is fixed by the ``swivel`` angle."""
+    ``"offset-wrist"``, ``"three-parallel"`` or ``"swivel"``), the 1-based joint
+    ``lock_joint`` held fixed (or None) and whether the self-motion is fixed by the
+    ``swivel`` angle."""
 
     method: str
     lock_joint: int | None = None

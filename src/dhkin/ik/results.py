@@ -49,10 +49,13 @@ class IKResult:
         solution against the target (all below :data:`dhkin.tolerances.IK_POSE`).
     branches : ndarray of int, shape (k,)
         Branch index 0..7 of each solution (``4 i + 2 j + k`` for the root choices of the
-        three two-way steps); the same branch varies continuously with the target away
-        from singularities.
+        three two-way steps, named in each kernel's module: for ``offset-wrist`` ``i`` is the
+        shoulder (front/back), ``j`` the elbow (up/down), ``k`` the wrist flip); the same
+        branch varies continuously with the target away from singularities. -1 for the
+        numeric search.
     method : str
-        ``"spherical-wrist"``, ``"three-parallel"`` or ``"swivel"``.
+        ``"spherical-wrist"``, ``"offset-wrist"``, ``"three-parallel"``, ``"swivel"`` or
+        ``"numeric"``.
     """
 
     solutions: np.ndarray
