@@ -20,7 +20,11 @@ of them):
   ``--multistart`` targets, counting the distinct solutions (modulo 2 pi) it finds against
   the closed form's full set (for the 6-joint arms; the WAM-7 has a continuum).
 
-The speed ratio is iterative time per solve over closed-form time per pose.
+The speed ratio is iterative time per solve over closed-form time per pose. With EAIK
+installed (``pip install EAIK``, the ``bench`` extra), a last column gives its time per pose
+on the same targets for the standard-DH 6R arms without base or tool (its ``IK`` called
+once per pose from Python, one thread; its variable is the DH angle, so the targets are
+the same poses) and the ratio of dhkin's batch throughput to it.
 """
 
 from __future__ import annotations
@@ -36,6 +40,11 @@ import numpy as np
 import dhkin
 from dhkin import ik
 from dhkin.redundancy import numeric_ik
+
+try:
+    from eaik.IK_DH import DhRobot
+except ImportError:  # the bench extra is optional
+    DhRobot = None
 
 PUBLISHED = sorted((Path(__file__).resolve().parents[1] / "tests" / "data" / "arms")
                    .glob("*.yaml"))
@@ -96,6 +105,26 @@ def closed_form(robot, lock, by_swivel, q, poses):
             "max_error": float(error), "singular": int(batch.singular.sum()), "batch": batch}
 
 
+def eaik_us(robot, poses) -> float | None:
+    """EAIK's time per pose (us) on ``poses``, one ``IK`` call each (best of 3), or None when
+    EAIK is missing or the arm is not a standard-DH 6R arm without base and tool."""
+    if (DhRobot is None or robot.n != 6 or robot.convention != "standard"
+            or robot.prismatic.any() or not np.allclose(robot.chain.base, np.eye(4))
+            or not np.allclose(robot.chain.tool, np.eye(4))):
+        return None
+    solver = DhRobot(*(np.array([float(getattr(j, key)) for j in robot.joints])
+                       for key in ("alpha", "a", "d")))
+    if not solver.hasKnownDecomposition():
+        return None
+    best = np.inf
+    for _ in range(3):
+        started = time.perf_counter()
+        for pose in poses:
+            solver.IK(pose)
+        best = min(best, time.perf_counter() - started)
+    return best / len(poses) * 1e6
+
+
 def iterative(robot, poses, method, solutions):
     times, iterations, converged, among = [], [], 0, 0
     for i, pose in enumerate(poses):
@@ -143,9 +172,10 @@ def main() -> None:
           f"first {args.iterative}; multistart {args.starts} starts on {args.multistart}\n")
     header = (f"{'arm':18s} {'sols':>5s} {'batch':>9s} {'single':>9s} {'first':>8s}   "
               f"{'Newton':>9s} {'iters':>5s} {'ok':>6s} {'fail':>4s}   {'DLS':>9s} {'ok':>6s}"
-              f"   {'ratio':>12s}   {'multistart found':>16s}")
+              f"   {'ratio':>12s}   {'multistart found':>16s}   {'EAIK':>8s} {'x':>5s}")
     print(header)
-    print(f"{'':18s} {'':5s} {'us/pose':>9s} {'us/call':>9s} {'ms':>8s}   {'ms/solve':>9s}")
+    print(f"{'':18s} {'':5s} {'us/pose':>9s} {'us/call':>9s} {'ms':>8s}   {'ms/solve':>9s}"
+          f"{'':63s}{'us/pose':>8s}")
     rows = {}
     for key, robot, form in cases():
         lock, by_swivel = form.lock, form.swivel
@@ -163,6 +193,9 @@ def main() -> None:
             multi_text = f"{multi['found']:5.2f} of {multi['closed_form']:4.2f}"
         else:
             multi, multi_text = None, "(a continuum)"
+        peer = eaik_us(robot, poses) if form.lock is None and not by_swivel else None
+        peer_text = "" if peer is None else f"{peer:8.2f} {peer / closed['batch_us']:5.1f}"
+        closed["eaik_us"] = peer
         ratio = newton["ms_per_solve"] * 1e3 / closed["batch_us"]
         ratio_single = newton["ms_per_solve"] * 1e3 / closed["single_us"]
         rows[key] = {"closed_form": closed, "newton": newton, "dls": damped,
@@ -172,13 +205,15 @@ def main() -> None:
               f"{newton['ms_per_solve']:9.3f} {newton['iterations']:5.1f} "
               f"{100 * newton['success']:5.1f}% {newton['failures']:4d}   "
               f"{damped['ms_per_solve']:9.3f} {100 * damped['success']:5.1f}%   "
-              f"{ratio:5.0f}x/{ratio_single:4.0f}x   {multi_text:>16s}")
+              f"{ratio:5.0f}x/{ratio_single:4.0f}x   {multi_text:>16s}   {peer_text}")
     print("\nsols: mean number of closed-form solutions per target; batch: solve_batch time per "
           "pose; single: one solve() call;\nfirst: first call in this process (kernel compile "
           "or cache load); Newton/DLS: numeric_ik from q = 0 (pinv / adaptive-dls),\n"
           "ok = converged to 1e-10, fail = did not in 100 iterations; ratio: Newton time per "
           "solve over closed-form batch / single time;\nmultistart found: distinct solutions "
-          f"found by Newton from {args.starts} random starts, against the closed form's set.")
+          f"found by Newton from {args.starts} random starts, against the closed form's set;\n"
+          "EAIK: its time per pose (one IK call per pose, one thread), x: that over dhkin's "
+          "batch time (dhkin's throughput over EAIK's).")
     six = [r for r in rows.values() if r["multistart"] is not None]
     converged = sum(r[m]["success"] * min(args.iterative, args.count)
                     for r in six for m in ("newton", "dls"))
