@@ -217,6 +217,57 @@ def test_jaco_joint_1_turns_the_other_way():
     assert robot.joints[3].alpha == robot.joints[4].alpha == sp.pi / 3  # 60-degree wrist
 
 
+#: OPW parameters (a1, a2, b, c1, c2, c3, c4 in metres; joint offsets, rad; sign
+#: corrections) of the arms written from them, as their files' sources give them.
+OPW = {
+    "kuka_kr6_r700_sixx": (0.025, -0.035, 0.0, 0.400, 0.315, 0.365, 0.080,
+                           [0, -math.pi / 2, 0, 0, 0, 0], [-1, 1, 1, -1, 1, -1]),
+    "abb_irb2400": (0.100, -0.135, 0.0, 0.615, 0.705, 0.755, 0.085,
+                    [0, 0, -math.pi / 2, 0, 0, 0], [1] * 6),
+    "fanuc_m10ia": (0.15, -0.20, 0.0, 0.45, 0.60, 0.64, 0.10,
+                    [0, 0, -math.pi / 2, 0, 0, math.pi], [1, 1, -1, -1, -1, -1]),
+    "staubli_tx40": (0.0, 0.0, 0.035, 0.320, 0.225, 0.225, 0.065,
+                     [0, 0, -math.pi / 2, 0, 0, 0], [1] * 6),
+}
+
+
+def _opw_fk(parameters, qs) -> np.ndarray:
+    """The OPW forward kinematics (Brandstoetter et al. 2014, as opw_kinematics' forward()
+    writes it): ``q = sign qs - offset``; the wrist centre from the planar arm, rotation
+    ``Rz(q1) Ry(q2 + q3) Rz(q4) Ry(q5) Rz(q6)``, the flange c4 along its z axis."""
+    a1, a2, b, c1, c2, c3, c4, offsets, signs = parameters
+    q = np.asarray(qs) * np.asarray(signs) - np.asarray(offsets)
+    psi3, k = math.atan2(a2, c3), math.hypot(a2, c3)
+    cx1 = c2 * math.sin(q[1]) + k * math.sin(q[1] + q[2] + psi3) + a1
+    cz1 = c2 * math.cos(q[1]) + k * math.cos(q[1] + q[2] + psi3)
+    centre = [cx1 * math.cos(q[0]) - b * math.sin(q[0]),
+              cx1 * math.sin(q[0]) + b * math.cos(q[0]), cz1 + c1]
+    rotation = (_rot("z", q[0]) @ _rot("y", q[1] + q[2]) @ _rot("z", q[3]) @ _rot("y", q[4])
+                @ _rot("z", q[5]))[:3, :3]
+    pose = np.eye(4)
+    pose[:3, :3], pose[:3, 3] = rotation, np.asarray(centre) + c4 * rotation[:, 2]
+    return pose
+
+
+@pytest.mark.parametrize("name", sorted(OPW))
+def test_opw_arms_match_the_opw_forward_kinematics(name):
+    """The DH tables written from OPW parameters are the OPW arms, joint conventions
+    (offsets, sign corrections as flipped joints) included."""
+    robot = _arm(name)
+    for q in np.random.default_rng(3).uniform(-3, 3, size=(30, 6)):
+        np.testing.assert_allclose(robot.fk(q), _opw_fk(OPW[name], q), rtol=0, atol=1e-14)
+
+
+def test_kr6_r700_matches_the_published_pose():
+    """opw_kinematics' test of the KR 6 R700 sixx: the pose at q = 0.2 rad (every joint),
+    copied there from MoveIt, 7 digits."""
+    pose = _arm("kuka_kr6_r700_sixx").fk(np.full(6, 0.2))
+    expected = [[-0.5965795, 0.000371195, 0.8025539, 0.7341169],
+                [-0.2724458, 0.9405218, -0.202958, -0.1520347],
+                [-0.7548948, -0.3397331, -0.5609949, 0.182639], [0, 0, 0, 1]]
+    np.testing.assert_allclose(pose, expected, rtol=0, atol=1e-6)
+
+
 def test_scara_axes_are_vertical():
     """SCARA: every axis is vertical, so omega_x = omega_y = 0 and the slide (joint 3,
     below alpha2 = pi) moves the tool straight down."""
