@@ -297,3 +297,47 @@ def test_numeric_search_on_arms_with_no_closed_form(name):
     assert len(result) >= 1 and reproduces(robot, result.solutions, robot.fk(q))
     inside = ik.solve(robot, robot.fk(q), method="numeric", within_limits=True)
     assert not inside.violations.any()
+
+
+# ----- branch names ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", OFFSET_ARMS + ["staubli_tx40"])
+def test_branch_names_tell_the_solutions_apart(name):
+    """On targets with 8 solutions every combination of front/back, up/down and flip/no
+    flip names exactly one; a solution moved a little keeps its name."""
+    robot = arm(name)
+    rng = np.random.default_rng(6)
+    eights = 0
+    for q in rng.uniform(robot.limits[:, 0], robot.limits[:, 1], size=(40, 6)):
+        result = ik.solve(robot, robot.fk(q))
+        labels = ik.branch_labels(robot, result.solutions)
+        assert len(labels) == len(result)
+        assert len(set(labels)) == len(labels)
+        eights += len(result) == 8
+        for s, label in zip(result.solutions, labels, strict=True):
+            assert label.endswith("no flip") == (wrapped_distance([s[4]], 0.0) < np.pi and
+                                                 (s[4] + np.pi) % (2 * np.pi) - np.pi >= 0)
+        assert ik.branch_labels(robot, result.solutions + 1e-6) == labels
+    assert eights > 5
+
+
+def test_branch_names_refuse_other_arms():
+    with pytest.raises(ValueError, match="three-parallel"):
+        ik.branch_labels(dhkin.load_robot("ur5"), np.zeros((1, 6)))
+    with pytest.raises(ValueError, match="6R"):
+        ik.branch_labels(dhkin.load_robot("wam7"), np.zeros((1, 7)))
+
+
+def test_cli_names_the_branches_of_the_issue_arm(capsys):
+    """Issue 22's command: a KUKA KR 6 R700 from its published parameters."""
+    from dhkin.cli import main
+    path = str(ARMS / "kuka_kr6_r700_sixx.yaml")
+    code = main(["ik", path, "--target-of", "10", "-40", "20", "30", "40", "50", "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 0 and data["method"] == "offset-wrist" and len(data["solutions"]) == 4
+    assert data["branches"][0] == "front, up, no flip"
+    np.testing.assert_allclose(data["solutions"][0], [10, -40, 20, 30, 40, 50], atol=1e-9)
+    code = main(["ik", path, "--target-of", "10", "-40", "20", "30", "40", "50"])
+    out = capsys.readouterr().out
+    assert "shoulder, elbow, wrist" in out and "front, down, flip" in out

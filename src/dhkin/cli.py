@@ -20,7 +20,7 @@ import numpy as np
 import sympy as sp
 
 from .book.tables import dh_rows
-from .ik import solve, swivel_angle
+from .ik import branch_labels, solve, swivel_angle
 from .model.dh import point_name
 from .model.files import InputFileError, read_bounded
 from .model.paths import MAX_PATH_BYTES, read_path
@@ -346,6 +346,8 @@ def _ik(robot: Robot, args) -> int:
     result = solve(robot, pose, lock=lock, swivel=swivel, within_limits=args.within_limits,
                    method="numeric" if args.numeric else None)
     degrees = np.degrees(result.solutions)
+    named = result.method in ("spherical-wrist", "offset-wrist") and not lock
+    labels = branch_labels(robot, result.solutions) if named and len(result) else ()
     if args.json:
         print(json.dumps({
             "robot": robot.name,
@@ -354,6 +356,7 @@ def _ik(robot: Robot, args) -> int:
             "singular": result.singular,
             "violations": [result.violated_joints(i) for i in range(len(result))],
             "notes": list(result.notes),
+            "branches": list(labels) if named else None,
             "target": pose.tolist(),
             "lock_deg": {str(k): float(np.degrees(v)) for k, v in (lock or {}).items()},
             "swivel_deg": None if swivel is None else float(np.degrees(swivel)),
@@ -379,6 +382,9 @@ def _ik(robot: Robot, args) -> int:
                   for j, v in enumerate(row)] for i, row in enumerate(degrees)]
         header = ["#"] + [f"{name} [deg]" for name in robot.joint_names]
         rows = [[str(i + 1)] + row for i, row in enumerate(cells)]
+        if labels:
+            header.append("shoulder, elbow, wrist")
+            rows = [row + [label] for row, label in zip(rows, labels, strict=True)]
         widths = [max(len(r[c]) for r in rows + [header]) for c in range(len(header))]
         print()
         print("  ".join(h.rjust(w) for h, w in zip(header, widths, strict=True)))

@@ -67,6 +67,8 @@ The package, in the order of a solve:
   duplicates; :mod:`~dhkin.ik.flags` and :mod:`~dhkin.ik.results`: what is reported;
 * :mod:`~dhkin.ik.api`: :func:`solve`, :func:`solve_batch`, :class:`ClosedFormIK`, which
   arms are covered and how (:func:`closed_forms`), the check :func:`pose_errors`;
+* :mod:`~dhkin.ik.branches`: the branches of a spherical-wrist arm by name (shoulder
+  front/back, elbow up/down, wrist flip: :func:`branch_labels`);
 * :mod:`~dhkin.ik.numeric`: the iterative IK :func:`~dhkin.ik.numeric.numeric_ik` and
   :func:`numeric_solve`;
 * :mod:`~dhkin.ik.selfmotion`: the swivel geometry of a 7-joint arm
@@ -112,6 +114,7 @@ from .api import (
     solve,
     solve_batch,
 )
+from .branches import branch_labels
 from .finish import MAX_SOLUTIONS
 from .numeric import NUMERIC_SEED, NUMERIC_STARTS, numeric_solve
 from .results import IKBatch, IKResult
@@ -139,4 +142,5 @@ __all__ = [
     "numeric_solve",
     "NUMERIC_STARTS",
     "NUMERIC_SEED",
+    "branch_labels",
 ]
