@@ -341,3 +341,34 @@ def test_cli_names_the_branches_of_the_issue_arm(capsys):
     code = main(["ik", path, "--target-of", "10", "-40", "20", "30", "40", "50"])
     out = capsys.readouterr().out
     assert "shoulder, elbow, wrist" in out and "front, down, flip" in out
+
+
+def test_lateral_offset_shoulder_singularity_is_a_double_root():
+    """With a lateral offset the wrist centre cannot reach axis 1: the shoulder singularity
+    is where the two q1 roots merge. Found independently, as the zeros of sigma_min(J) over
+    q2 (the other joints regular), it is flagged naming theta1; 1e-6 rad away the eight
+    solutions and the generator are back."""
+    robot = _beyond_opw()
+
+    def sigma_min(q2):
+        return np.linalg.svd(robot.jacobian(np.r_[BASE[0], q2, BASE[2:]]), compute_uv=False)[-1]
+
+    grid = np.linspace(-np.pi, np.pi, 1801)
+    values = np.array([sigma_min(g) for g in grid])
+    minima = [i for i in range(1, len(grid) - 1)
+              if values[i] < min(values[i - 1], values[i + 1]) and values[i] < 1e-2]
+    assert len(minima) == 2
+    for i in minima:
+        lo, hi = grid[i - 1], grid[i + 1]
+        for _ in range(100):
+            m1, m2 = lo + (hi - lo) / 3, hi - (hi - lo) / 3
+            lo, hi = (m1, hi) if sigma_min(m1) > sigma_min(m2) else (lo, m2)
+        q = np.r_[BASE[0], 0.5 * (lo + hi), BASE[2:]]
+        assert sigma_min(q[1]) < 1e-12
+        result = ik.solve(robot, robot.fk(q))
+        assert result.singular and any("merge in theta1" in note for note in result.notes)
+        assert reproduces(robot, result.solutions, robot.fk(q))
+        assert wrapped_distance(result.solutions, q).min() < 1e-9
+        near = q + np.r_[0, 1e-6, 0, 0, 0, 0]
+        result = ik.solve(robot, robot.fk(near))
+        assert len(result) == 8 and wrapped_distance(result.solutions, near).min() < 1e-9
