@@ -289,12 +289,16 @@ def test_numeric_search_is_seeded_verified_and_within_the_closed_form():
 def test_numeric_search_on_arms_with_no_closed_form(name):
     robot = arm(name)
     q = np.full(robot.n, 0.3)
-    if robot.n == 6:
-        with pytest.raises(ValueError, match='no closed-form IK|revolute arms only') as error:
+    with pytest.raises(ValueError, match='no closed-form|revolute arms only') as error:
+        if robot.n == 6:
             ik.solve(robot, robot.fk(q))
-        assert 'method="numeric"' in str(error.value) and "--numeric" in str(error.value)
+        else:  # a 7-joint arm without the swivel structure
+            ik.solve(robot, robot.fk(q), swivel=0.0)
+    assert 'method="numeric"' in str(error.value) and "--numeric" in str(error.value)
     result = ik.solve(robot, robot.fk(q), method="numeric")
     assert len(result) >= 1 and reproduces(robot, result.solutions, robot.fk(q))
+    # a 7-joint arm's solutions are families: the note says the list samples them
+    assert any("not isolated" in note for note in result.notes) == (robot.n == 7)
     inside = ik.solve(robot, robot.fk(q), method="numeric", within_limits=True)
     assert not inside.violations.any()
 

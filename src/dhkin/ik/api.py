@@ -97,14 +97,18 @@ class ClosedFormIK:
             if m != 7:
                 raise ValueError(f"{robot.name} has {n} joints: the swivel angle is the "
                                  "self-motion parameter of a 7-joint arm")
-            self.structure = detect(self.chain, swivel=True)
+            try:
+                self.structure = detect(self.chain, swivel=True)
+            except ValueError as error:
+                raise ValueError(f"{robot.name}: no closed-form swivel IK for this arm "
+                                 f"({error}){NUMERIC_HINT}") from None
         elif m == 7:
             raise ValueError(f"{robot.name} is redundant (7 joints): give lock={{joint: "
                              "value} to fix one joint, swivel=angle (rad) to choose the "
                              'self-motion, or method="numeric" for a sample of it')
         elif m != 6:
             raise ValueError(f"{robot.name}: closed-form IK needs 6 free joints, got {m} "
-                             f"({n} joints, {len(self.lock)} locked)")
+                             f"({n} joints, {len(self.lock)} locked){NUMERIC_HINT}")
         else:
             try:
                 self.structure = detect(self.chain, False, method)

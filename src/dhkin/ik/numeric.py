@@ -25,7 +25,7 @@ from ..jacobian import compiled_jacobian
 from ..kinematics import compiled_fk
 from ..robot import Robot
 from ..spatial import pose_deviation, pose_error, wrap_to_pi
-from ..tolerances import IK_POSE, NUMERIC_IK, NUMERIC_SAME
+from ..tolerances import IK_POSE, NUMERIC_IK, NUMERIC_SAME, RELATIVE_RANK
 from .finish import shift_into_limits
 from .results import IKResult
 from .targets import check_poses
@@ -125,6 +125,20 @@ def _into_limits(robot: Robot, q: np.ndarray) -> np.ndarray:
                                                     strict=True)])
 
 
+def _self_motion_note(robot: Robot) -> list[str]:
+    """A note when no solution is isolated: J has rank r < n at a generic configuration
+    (seeded random joint values), so every pose it reaches has (n - r)-dimensional families
+    of solutions (self-motion)."""
+    sigma = np.linalg.svd(robot.jacobian(np.random.default_rng(0).uniform(-3, 3, robot.n)),
+                          compute_uv=False)
+    rank = int(np.sum(sigma > RELATIVE_RANK * sigma[0]))
+    if rank >= robot.n:
+        return []
+    return [f"the solutions are not isolated: J has rank {rank} for {robot.n} joints, so they "
+            f"form {robot.n - rank}-dimensional families (self-motion); those listed are "
+            "samples of them, one per converged start, not a complete list"]
+
+
 def numeric_solve(robot: Robot, pose, starts: int = NUMERIC_STARTS, seed: int = NUMERIC_SEED,
                   within_limits: bool = False) -> IKResult:
     """The distinct solutions that damped least squares finds from ``starts`` seeded random
@@ -170,6 +184,7 @@ def numeric_solve(robot: Robot, pose, starts: int = NUMERIC_STARTS, seed: int = 
     notes = [f"numeric: damped least squares from {starts} random starts (seed {seed}) found "
              f"{len(found)} distinct solution{'' if len(found) == 1 else 's'}; the set may be "
              "incomplete"]
+    notes += _self_motion_note(robot)
     keep = ~violations.any(axis=1) if within_limits else np.ones(len(found), dtype=bool)
     if within_limits and not keep.all():
         notes.append("solutions outside the joint limits were dropped (within_limits)")
