@@ -81,7 +81,7 @@ def test_json_of_the_records():
     assert list(data["survival"][0]) == ["locked", "factor", "kind", "survives",
                                          "sigma_min_locked", "sigma_min_redundant",
                                          "configuration_deg"]
-    assert data["search"] == {"descents": 12, "singular": RESULT.search.singular,
+    assert data["search"] == {"descents": 48, "singular": RESULT.search.singular,
                               "explained": RESULT.search.explained}
     json.dumps(data)  # plain JSON
 
@@ -98,3 +98,105 @@ def test_result_does_not_depend_on_the_hash_seed():
         outputs.add(subprocess.run([sys.executable, "-c", script], env=env, check=True,
                                    capture_output=True, text=True).stdout)
     assert len(outputs) == 1
+
+
+# ----- the rank claims of task matrices that are not square, against an independent search --
+
+def _sigma_min(robot, rows, q):
+    """The smallest singular value of the task rows at each configuration of q (N, n)."""
+    return np.linalg.svd(robot.jacobian(q)[..., list(rows), :], compute_uv=False)[..., -1]
+
+
+def _independent_rank_search(robot, rows, seed=7, starts=24, steps=80):
+    """Levenberg-Marquardt on sigma_min^2 (residual sigma_min, central differences) from
+    seeded random starts inside the limits: the end points and their sigma_min."""
+    rng = np.random.default_rng(seed)
+    lower, upper = robot.limits[:, 0], robot.limits[:, 1]
+    ends = []
+    for _ in range(starts):
+        q, damping = rng.uniform(lower, upper), 1e-3
+        sigma = float(_sigma_min(robot, rows, q))
+        for _ in range(steps):
+            h = 1e-7
+            shifted = np.concatenate([q + h * np.eye(robot.n), q - h * np.eye(robot.n)])
+            values = _sigma_min(robot, rows, shifted)
+            gradient = (values[:robot.n] - values[robot.n:]) / (2 * h)
+            trial = np.clip(q - sigma * gradient / (gradient @ gradient + damping),
+                            lower, upper)
+            trial_sigma = float(_sigma_min(robot, rows, trial))
+            if trial_sigma < sigma:
+                q, sigma, damping = trial, trial_sigma, damping / 3
+            else:
+                damping *= 4
+            if sigma < 1e-12 or damping > 1e6:
+                break
+        ends.append((q, sigma))
+    return ends
+
+
+def _listed(result, q) -> bool:
+    """Whether q lies in a singular set the result lists: a factor (common or singular on
+    its own) vanishes there, or every factor of a condition does."""
+    def vanish(forms):
+        return all(abs(float(sp.lambdify(result.robot.symbols, f)(*q))) < 1e-4
+                   for f in forms)
+    return (any(vanish([f.expression]) for f in list(result.factors) + list(result.alone)
+                if f.variables)
+            or any(vanish(c.factors) for c in result.conditions))
+
+
+RANK_CASES = [("puma560", "orientation"), ("wam6", "orientation"), ("puma560", "wx"),
+              ("puma560", "vy"), ("our", "vz"), ("ur5", "vz"), ("wam6", "position"),
+              ("wam7", "vx,vy"), ("planar3r", "vx,vy"), ("planar2r", "vx,vy,wz"),
+              ("tests/data/arms/franka_panda.yaml", "position")]
+
+
+@pytest.mark.parametrize("name, task", RANK_CASES)
+def test_rank_claims_agree_with_an_independent_search(name, task):
+    """'never lose rank' only where an independent search stays away from rank loss; every
+    rank loss it finds lies in a listed singular set, or the report says it is incomplete."""
+    result = analyse(dhkin.load_robot(name), task=task)
+    robot, rows = result.robot, [("vx", "vy", "vz", "wx", "wy", "wz").index(t)
+                                 for t in result.task]
+    ends = _independent_rank_search(robot, rows)
+    never = any("never lose rank" in note for note in result.notes)
+    if never:
+        assert min(s for _, s in ends) > 1e-3
+        assert result.complete
+    singular = [q for q, s in ends if s < 1e-7]
+    assert never or result.complete is False or singular or result.conditions
+    for q in singular:
+        assert result.complete is False or _listed(result, q), np.degrees(q)
+    if not result.complete:
+        assert any("incomplete" in note for note in result.notes)
+
+
+def test_the_puma_five_rows_are_singular_on_the_shoulder_surface():
+    """vx, vy, vz, wx, wy of the Puma: the factor that holds the shoulder surface
+    a2 c2 + a3 c23 - d4 s23 = 0 divides only some minors, yet every minor vanishes on that
+    surface: it is listed as singular on its own (part of its zero set), class shoulder."""
+    result = analyse(dhkin.load_robot("puma560"), task="vx,vy,vz,wx,wy")
+    robot = result.robot
+    a2, a3, d4 = 0.4318, 0.0203, 0.4318
+    theta3 = 0.3
+    # a2 c2 + a3 c(2+3) - d4 s(2+3) = 0, solved for theta2 numerically
+    f = lambda t2: a2 * np.cos(t2) + a3 * np.cos(t2 + theta3) - d4 * np.sin(t2 + theta3)  # noqa: E731
+    grid = np.linspace(np.radians(-45), np.radians(225), 2001)
+    k = int(np.flatnonzero(np.sign(f(grid[:-1])) != np.sign(f(grid[1:])))[0])
+    lo, hi = grid[k], grid[k + 1]
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if np.sign(f(mid)) == np.sign(f(lo)) else (lo, mid)
+    q = np.array([0.2, lo, theta3, 0.7, -1.1, 0.4])
+    assert _sigma_min(robot, [0, 1, 2, 3, 4], q) < 1e-12
+    assert any(f.kind == "shoulder" for f in result.alone)
+    assert _listed(result, q)
+
+
+def test_distance_does_not_contradict_itself_for_the_puma_orientation():
+    from dhkin.singularities import distance
+    result = analyse(dhkin.load_robot("puma560"), task="orientation")
+    assert not any("never lose rank" in note for note in result.notes)
+    assert result.conditions  # the rank loss at theta = 0 is a listed set
+    assert _listed(result, np.zeros(6))
+    assert callable(distance)

@@ -9,10 +9,10 @@ base-frame flange Jacobian, ``r x n``; it loses rank when its smallest singular 
 The method
 ----------
 From :data:`NUMERIC_STARTS` random configurations inside the joint limits (one generator,
-seeded: the result is reproducible) :func:`descend` takes Newton steps on ``sigma_min``
-(forward differences; ``sigma_min`` behaves like the distance to the singular set, so the
-step ``sigma / |grad sigma|`` lands on it) until it is below
-:data:`~dhkin.tolerances.DESCENT_SINGULAR`. Each end point with ``sigma_min`` below
+seeded: the result is reproducible) :func:`descend` takes Levenberg-Marquardt steps on a
+smooth system whose zeros are the rank-deficient configurations (``M(q) x = 0`` for a unit
+``x``, ``M`` the task matrix turned tall; ``sigma_min`` itself is not smooth at its zero)
+until its residual is below :data:`~dhkin.tolerances.DESCENT_SINGULAR`. Each end point with ``sigma_min`` below
 :data:`~dhkin.tolerances.SEARCH_SINGULAR` is a singular configuration, verified by the SVD
 there; it is classed with the geometric rules of :func:`dhkin.singularities.classify.classify`
 (wrist, elbow, shoulder or other, and the sentence saying why), and the configurations with
@@ -48,12 +48,13 @@ __all__ = ["descend", "sampled_singularities", "SampledSet", "NumericAnalysis",
 NUMERIC_STARTS = 48
 #: The most Newton steps of one descent.
 NUMERIC_STEPS = 80
-#: The forward-difference step (rad or m) of the gradient of ``sigma_min``.
-DESCENT_STEP = 1e-7
-#: The descents stop when their step rate falls below this (a fraction of a Newton step).
-DESCENT_MIN_RATE = 1e-6
-#: Not a tolerance: the floor of the squared gradient's norm a descent step divides by.
-_NO_DIVISION_BY_ZERO = 1e-30
+#: The central-difference step (rad or m) of the derivative of the task matrix.
+DESCENT_STEP = 1e-6
+#: A descent stops when its Levenberg-Marquardt damping grows beyond this (it has stalled:
+#: no step, however short, lowers the residual).
+DESCENT_MAX_DAMPING = 1e8
+#: The least Levenberg-Marquardt damping (relative to the normal matrix; not a tolerance).
+DESCENT_MIN_DAMPING = 1e-12
 
 #: The note of every numeric result.
 INCOMPLETE_NOTE = ("numeric (sampled) analysis: singular configurations found by descents of "
@@ -67,18 +68,42 @@ def _sigma_mins(robot: Robot, rows: list[int], q: np.ndarray) -> np.ndarray:
     return np.linalg.svd(robot.jacobian(q)[:, rows], compute_uv=False)[:, -1]
 
 
+def _short_side(jac: np.ndarray) -> np.ndarray:
+    """The task matrices ``jac`` (N, r, n) turned so that they are tall, (N, m, p) with
+    ``m >= p``: ``J^T`` when there are at most as many rows as joints, else ``J``. Either
+    loses rank exactly when some unit ``x`` (p,) has ``M x = 0``."""
+    return np.swapaxes(jac, 1, 2) if jac.shape[1] <= jac.shape[2] else jac
+
+
 def descend(sampler: Sampler, starts, steps: int = 60,
             check: Callable[[], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Newton steps on the smallest singular value of the task rows of ``sampler`` from each
-    configuration of ``starts`` (N, n), all at once, kept inside the joint limits. Returns
-    ``(q, sigma_min)``, (N, n) and (N,): where each descent ended (below
-    :data:`~dhkin.tolerances.DESCENT_SINGULAR`, or stalled, or after ``steps``).
-    ``check()`` (optional) is called before each step; it may raise to stop."""
+    """Levenberg-Marquardt steps towards a rank-deficient configuration of the task rows of
+    ``sampler`` from each configuration of ``starts`` (N, n), all at once, kept inside the
+    joint limits. Returns ``(q, sigma_min)``, (N, n) and (N,): where each descent ended
+    (below :data:`~dhkin.tolerances.DESCENT_SINGULAR`, or stalled, or after ``steps``), and
+    the smallest singular value of the task rows there (the SVD).
+
+    ``sigma_min`` itself is not smooth at its zero (it behaves like a distance, a cone), so
+    the descent works on a smooth system instead: with ``M`` the task matrix turned tall
+    (``J^T`` for a wide task, :func:`_short_side`), find ``q`` and a unit ``x`` with
+    ``M(q) x = 0``; the residual ``[M(q) x; (x.x - 1)/2]`` is smooth in ``(q, x)`` and its
+    norm squared is at least ``sigma_min^2`` (equal at the best ``x``). ``x`` starts as the
+    singular vector of the smallest singular value; the derivative of ``M`` by central
+    differences (step :data:`DESCENT_STEP`). ``check()`` (optional) is called before each
+    step; it may raise to stop."""
     robot, rows = sampler.robot, list(sampler.rows)
     q = np.array(starts, dtype=float).reshape(-1, robot.n)
-    rate = np.full(len(q), 0.5)
-    sigma = _sigma_mins(robot, rows, q)
+    n = robot.n
+    tall = _short_side(robot.jacobian(q)[:, rows])
+    x = np.linalg.svd(tall)[2][:, -1, :]                       # (N, p)
+    damping = np.full(len(q), 1e-3)
     active = np.ones(len(q), dtype=bool)
+
+    def residual(matrix, x):
+        return np.concatenate([np.einsum("imp,ip->im", matrix, x),
+                               0.5 * (np.einsum("ip,ip->i", x, x) - 1)[:, None]], axis=1)
+
+    cost = np.einsum("ij,ij->i", *(2 * [residual(tall, x)]))
     for _ in range(steps):
         moving = np.flatnonzero(active)
         if not moving.size:
@@ -86,19 +111,36 @@ def descend(sampler: Sampler, starts, steps: int = 60,
         if check:
             check()
         here, h = q[moving], DESCENT_STEP
-        # the n forward differences of every moving descent in one batched Jacobian and SVD
-        shifted = (here[:, None, :] + h * np.eye(robot.n)).reshape(-1, robot.n)
-        gradient = (_sigma_mins(robot, rows, shifted).reshape(len(moving), robot.n)
-                    - sigma[moving, None]) / h
-        size = np.maximum(np.einsum("ij,ij->i", gradient, gradient), _NO_DIVISION_BY_ZERO)
-        step = (rate[moving] * sigma[moving] / size)[:, None] * gradient
-        trial = np.clip(here - step, sampler.lower, sampler.upper)
-        trial_sigma = _sigma_mins(robot, rows, trial)
-        better = trial_sigma < sigma[moving]
-        q[moving[better]], sigma[moving[better]] = trial[better], trial_sigma[better]
-        rate[moving] = np.where(better, np.minimum(1.0, rate[moving] * 1.5), rate[moving] * 0.3)
-        active[moving] = (sigma[moving] >= DESCENT_SINGULAR) & (rate[moving] >= DESCENT_MIN_RATE)
-    return q, sigma
+        shifted = np.concatenate([here[:, None, :] + h * np.eye(n),
+                                  here[:, None, :] - h * np.eye(n)], axis=1).reshape(-1, n)
+        around = _short_side(robot.jacobian(shifted)[:, rows]).reshape(
+            len(moving), 2, n, *tall.shape[1:])
+        slope = (around[:, 0] - around[:, 1]) / (2 * h)     # (k, n, m, p): dM/dq_i
+        matrix, xm = tall[moving], x[moving]
+        m, p = matrix.shape[1:]
+        a = np.zeros((len(moving), m + 1, n + p))
+        a[:, :m, :n] = np.einsum("kimp,kp->kmi", slope, xm)
+        a[:, :m, n:] = matrix
+        a[:, m, n:] = xm
+        r = residual(matrix, xm)
+        normal = np.einsum("kai,kaj->kij", a, a)
+        gradient = np.einsum("kai,ka->ki", a, r)
+        lift = damping[moving, None, None] * (np.eye(n + p) + np.einsum(
+            "kii->ki", normal)[:, :, None] * np.eye(n + p))
+        step = -np.einsum("kij,kj->ki", np.linalg.pinv(normal + lift), gradient)
+        trial_q = np.clip(here + step[:, :n], sampler.lower, sampler.upper)
+        trial_x = xm + step[:, n:]
+        trial_tall = _short_side(robot.jacobian(trial_q)[:, rows])
+        trial_cost = np.einsum("ij,ij->i", *(2 * [residual(trial_tall, trial_x)]))
+        better = trial_cost < cost[moving]
+        index = moving[better]
+        q[index], x[index], tall[index] = trial_q[better], trial_x[better], trial_tall[better]
+        cost[index] = trial_cost[better]
+        damping[moving] = np.where(better, np.maximum(damping[moving] / 3, DESCENT_MIN_DAMPING),
+                                   damping[moving] * 4)
+        active[moving] = ((np.sqrt(cost[moving]) >= DESCENT_SINGULAR)
+                          & (damping[moving] < DESCENT_MAX_DAMPING))
+    return q, _sigma_mins(robot, rows, q)
 
 
 @dataclass(frozen=True)

@@ -48,6 +48,7 @@ from ..tolerances import (
 )
 from .budget import Budget
 from .classify import classify, generic_wrist_pairs
+from .covers import empty_reason, minimal_covers, singular_alone
 from .exact import (
     TASK_ROWS,
     ExactConstants,
@@ -67,10 +68,15 @@ from .verify import verify
 
 __all__ = ["analyse_redundant", "RedundantProblem", "FactoredMinors", "SearchOutcome",
            "factored_minors", "common_factors", "covering_conditions", "survival",
-           "search_conditions"]
+           "search_conditions", "RankVerdict", "rank_verdict", "alone_factors"]
 
 #: How many random starts the numeric search descends from.
-SEARCH_STARTS = 12
+SEARCH_STARTS = 48
+#: The most Levenberg-Marquardt steps of one descent of the numeric search.
+SEARCH_STEPS = 80
+#: The most minimal covers left undecided by the sets of two and three factors and the
+#: numeric search that are solved one by one (:func:`~dhkin.singularities.solve.common_zero`).
+SOLVED_COVERS = 60
 
 
 @dataclass(frozen=True)
@@ -154,8 +160,9 @@ def _sigma_min(sampler: Sampler, q) -> float:
     return float(np.linalg.svd(sampler.jacobian(q), compute_uv=False)[-1])
 
 
-def _search_singular(robot: Robot, sampler: Sampler, starts: int, steps: int = 60):
-    """Local descents of the smallest singular value of the task rows from random starts
+def _search_singular(robot: Robot, sampler: Sampler, starts: int,
+                     steps: int = SEARCH_STEPS):
+    """Local descents to rank-deficient configurations of the task rows from random starts
     (:func:`~dhkin.singularities.numeric.descend`): ``(q, sigma_min)`` for each start."""
     ends, sigmas = descend(sampler, [sampler.random_configuration() for _ in range(starts)],
                            steps)
@@ -387,9 +394,142 @@ def search_conditions(problem: RedundantProblem, factored: FactoredMinors, solve
                          tuple(unexplained), min((s for _, s in found), default=float("inf")))
 
 
-def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
-                  exact_found: bool) -> list[str]:
-    """The notes on the numeric search (and on a task that never loses rank)."""
+@dataclass(frozen=True)
+class RankVerdict:
+    """What the minimal covers (:func:`~dhkin.singularities.covers.minimal_covers`) say:
+    ``covers`` how many, ``listed`` whether all were enumerated, ``undecided`` how many are
+    neither shown empty (an exact argument) nor have a witness (a condition, a common
+    factor's zero, or a factor singular alone on its whole zero set), ``reasons`` the
+    arguments of the empty ones, ``solved`` the conditions found by solving covers one by
+    one. ``never`` when every cover is shown empty (the task rows never lose rank)."""
+
+    covers: int
+    listed: bool
+    undecided: int
+    reasons: tuple[str, ...]
+    solved: tuple[Condition, ...]
+
+    @property
+    def never(self) -> bool:
+        """Every minimal cover was listed and shown to have no common zero."""
+        return self.listed and len(self.reasons) == self.covers
+
+    @property
+    def complete(self) -> bool:
+        """Every minimal cover was listed and decided."""
+        return self.listed and self.undecided == 0
+
+
+def _solved_cover(solvers, sampler: Sampler, starts: int = 8) -> np.ndarray | None:
+    """A common zero inside the limits of the factors of ``solvers``: solved one factor at
+    a time (:func:`~dhkin.singularities.solve.common_zero`), else by Gauss-Newton steps
+    (:func:`_refine`) from a few random starts; None if neither finds one."""
+    sample = common_zero(solvers, sampler, tries=30)
+    for _ in range(starts if sample is None else 0):
+        q, residual = _refine(solvers, sampler.random_configuration(), steps=40)
+        if (residual < REFINED_RESIDUAL and np.all(q >= sampler.lower)
+                and np.all(q <= sampler.upper)):
+            return q
+    return sample
+
+
+def rank_verdict(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                 variables: TrigVariables, witnessed, generic_pairs,
+                 check=None) -> RankVerdict:
+    """Every minimal cover either shown empty (:func:`~dhkin.singularities.covers.
+    empty_reason`), or witnessed (``witnessed``: the factor sets known to have a common
+    zero, or to lie in a singular set), or solved (:data:`SOLVED_COVERS` at most; each
+    found gives a condition), or left undecided."""
+    robot = problem.robot
+    covers, listed = minimal_covers(factored.holders, factored.alive)
+    solutions = {f: one_variable_solutions(robot, f, variables) for c in covers for f in c}
+    reasons, solved, undecided = [], [], 0
+    for cover in covers:
+        if check:
+            check()
+        reason = empty_reason(robot, cover, solutions)
+        if reason is not None:
+            reasons.append(reason)
+            continue
+        if any(known <= cover for known in witnessed):
+            continue
+        ordered = tuple(sorted(cover, key=sp.default_sort_key))
+        sample = (_solved_cover([solvers[f] for f in ordered], problem.sampler)
+                  if len(solved) + undecided < SOLVED_COVERS else None)
+        if sample is None:
+            undecided += 1
+            continue
+        solved.append(_condition(problem, factored, ordered, sample, generic_pairs))
+    return RankVerdict(len(covers), listed, undecided, tuple(reasons), tuple(solved))
+
+
+def alone_factors(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                  conditions, generic_pairs) -> tuple[list[Factor], set]:
+    """The factors of the conditions that are singular on their own although they do not
+    divide every minor (:func:`~dhkin.singularities.covers.singular_alone`), as factors
+    classed and checked at the singular samples; and those singular at every sample."""
+    robot, sampler, common = problem.robot, problem.sampler, set(factored.common)
+    forms = sorted({f for c in conditions for f in c.factors} - common,
+                   key=sp.default_sort_key)
+    found, whole = [], set()
+    for form in forms:
+        singular, sampled = singular_alone(solvers[form], sampler)
+        if not singular:
+            continue
+        part = ("on the whole of its zero set" if len(singular) == sampled else
+                "on part of its zero set (a component)")
+        if len(singular) == sampled:
+            whole.add(form)
+        named = classify(robot, singular[0], generic_pairs,
+                         problem.columns(min(factored.holders[form])), problem.rows)
+        found.append(Factor(
+            expression=form, variables=factor_symbols(robot, form), kind=named.kind,
+            description=(f"singular on its own {part}, though it divides only some minors: "
+                         f"at {len(singular)} of {sampled} sampled points of its zero set "
+                         "the task rows lose rank (checked numerically); " + named.description),
+            verification=verify({}, sampler, singular)))
+    return found, whole
+
+
+def _verdict_notes(problem: RedundantProblem, outcome: SearchOutcome, verdict: RankVerdict,
+                   found: bool) -> list[str]:
+    """The notes on whether the singular sets listed are all there are."""
+    task = ", ".join(problem.task)
+    if verdict.never and not outcome.singular:
+        why = ("; ".join(verdict.reasons[:3]) + ("; ..." if len(verdict.reasons) > 3 else "")
+               if verdict.covers else "some non-zero minor has no factor: it is a constant")
+        return [f"the task rows {task} never lose rank inside the joint limits: every set of "
+                f"factors that has a factor of each non-zero minor ("
+                f"{_count(verdict.covers, 'minimal set')}) has no common zero there ({why}); checked numerically: the smallest "
+                f"singular value the numeric search reached is {outcome.smallest:.2g}"
+                + ("" if problem.wide else "; the position rows alone can lose rank (for "
+                   "a planar arm: --task position)")]
+    if verdict.complete and not outcome.unexplained:
+        return [f"the singular sets are complete: each minimal set of factors that has a "
+                f"factor of every non-zero minor ({_count(verdict.covers, 'set')}) is listed, "
+                "lies in a factor singular on its own, or has no common zero inside the joint "
+                "limits"]
+    missing = (f"{verdict.undecided} of the {_count(verdict.covers, 'minimal set')} of "
+               "factors that have a factor of every non-zero minor "
+               f"{'was' if verdict.undecided == 1 else 'were'} neither solved nor shown to "
+               "have no common zero" if verdict.listed else
+               f"there are more than {verdict.covers} minimal sets of factors that have a "
+               "factor of every non-zero minor, too many to decide each")
+    note = f"the exact search is incomplete: {missing}, so singular sets may be missing"
+    if not found:
+        note += ("; the numeric search found no singular configuration either (smallest "
+                 f"singular value reached: {outcome.smallest:.2g}), which does not prove "
+                 f"that the task rows {task} never lose rank")
+    return [note]
+
+
+def _count(count: int, noun: str) -> str:
+    """``"1 set"``, ``"2 sets"``."""
+    return f"{count} {noun}{'' if count == 1 else 's'}"
+
+
+def _search_notes(outcome: SearchOutcome) -> list[str]:
+    """The notes on the numeric search."""
     notes = []
     if outcome.conditions:
         count = len(outcome.conditions)
@@ -408,17 +548,11 @@ def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
         notes.append("a singular configuration of the numeric search that no exact condition "
                      "explains (numeric only): " + ", ".join(f"{x:.4f}" for x in degrees(q))
                      + " deg")
-    if not exact_found and not outcome.conditions and not outcome.singular:
-        # the negative answer, checked numerically: no descent came near a singularity
-        notes.append(f"the task rows {', '.join(problem.task)} never lose rank: no factor "
-                     "divides every minor and no set of two or three factors covers them all, "
-                     f"and the smallest singular value the numeric search reached is "
-                     f"{outcome.smallest:.2g}"
-                     + ("" if problem.wide else "; the position rows alone can lose rank (for "
-                        "a planar arm: --task position)"))
-    notes.append(f"numeric search: {outcome.descents} descents of the smallest singular value "
-                 f"from random starts reached {outcome.singular} singular configurations; "
-                 f"{outcome.explained} of them satisfy a condition found exactly")
+    notes.append(f"numeric search: {outcome.descents} Levenberg-Marquardt descents to a rank "
+                 f"loss from random starts reached "
+                 f"{_count(outcome.singular, 'singular configuration')}; {outcome.explained} "
+                 f"of them {'satisfies' if outcome.explained == 1 else 'satisfy'} a condition "
+                 "found exactly")
     return notes
 
 
@@ -454,14 +588,25 @@ def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: i
     survived = survival(problem, factored, solvers, generic_pairs)
     budget.stage("the numeric search")
     outcome = search_conditions(problem, factored, solvers, exact_conditions, generic_pairs)
-    notes = (list(notes) + _zero_minor_notes(problem, factored)
-             + _search_notes(problem, outcome, bool(factors or exact_conditions)))
+    budget.stage("the factors singular on their own")
+    conditions = list(exact_conditions) + list(outcome.conditions)
+    alone, whole = alone_factors(problem, factored, solvers, conditions, generic_pairs)
+    budget.stage("the sets of factors that cover every minor")
+    witnessed = ([frozenset(c.factors) for c in conditions] + [frozenset({f}) for f in whole]
+                 + [frozenset({f.expression}) for f in factors if f.verification is not None])
+    verdict = rank_verdict(problem, factored, solvers, variables, witnessed, generic_pairs,
+                           budget.check)
+    conditions += verdict.solved
+    notes = (list(notes) + _zero_minor_notes(problem, factored) + _search_notes(outcome)
+             + _verdict_notes(problem, outcome, verdict,
+                              bool(factors or conditions or alone)))
     return SingularityAnalysis(
         robot=robot, point=point, determinant=None, constant=sp.Integer(1), factors=factors,
         blocks=None, decoupled=False, notes=notes, seconds=time.perf_counter() - started,
         seconds_exact=exact_seconds,
         minors=tuple(Minor(problem.labels[k], c, forms)
                      for k, (c, forms) in enumerate(factored.minors)),
-        conditions=tuple(exact_conditions) + outcome.conditions, survival=tuple(survived),
+        conditions=tuple(conditions), survival=tuple(survived),
+        complete=verdict.complete and not outcome.unexplained, alone=tuple(alone),
         search=SearchSummary(descents=outcome.descents, singular=outcome.singular,
                              explained=outcome.explained), task=problem.task)

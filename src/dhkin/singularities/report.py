@@ -52,12 +52,26 @@ def report_text(result: SingularityAnalysis) -> str:
         lines.append("")
     if result.factors:
         lines.append("Factors:")
-    elif result.conditions:
+    elif result.conditions and result.complete is not False:
         lines.append("Factors common to every minor: none (the arm is singular only on the "
                      "sets above, where several factors vanish together)")
+    elif result.minors is not None:
+        lines.append("Factors common to every minor: none")
     else:
         lines.append("Factors: none")
-    for number, factor in enumerate(result.factors, 1):
+    lines += _factor_lines(result.factors)
+    if result.alone:
+        lines.append("Factors singular on their own, though not common to every minor:")
+        lines += _factor_lines(result.alone)
+    lines.append("")
+    lines.append(f"({result.seconds:.2f} s)")
+    return "\n".join(lines)
+
+
+def _factor_lines(factors) -> list[str]:
+    """The numbered lines of each factor: expression, class, solutions, check."""
+    lines = []
+    for number, factor in enumerate(factors, 1):
         if not factor.variables:
             lines.append(f"  {number}. {sp.sstr(factor.expression)}  (constant, never zero)")
             continue
@@ -83,9 +97,7 @@ def report_text(result: SingularityAnalysis) -> str:
             lines.append(f"     verified: {v.checked} {noun}, smallest singular value "
                          f"at most {v.max_sigma_min:.1e} ({'ok' if v.passed else 'FAILED'}), "
                          f"rank drop {v.rank_drop}")
-    lines.append("")
-    lines.append(f"({result.seconds:.2f} s)")
-    return "\n".join(lines)
+    return lines
 
 
 def symbolic_text(analysis: SingularityAnalysis) -> str:

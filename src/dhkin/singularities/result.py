@@ -95,6 +95,15 @@ JSON_KEYS = {
     "conditions[]": "sets of factors that vanish together so that every minor does: "
                     "factors, condition, kinds, description, sigma_min, rank_drop, "
                     "configuration_deg (a witness, degrees)",
+    "complete": "for a task matrix that is not square: true when the singular sets listed "
+                "(factors, alone, conditions) are all there are: every minimal set of factors "
+                "with a factor of each non-zero minor was listed, lies in one of them, or was "
+                "shown to have no common zero; false when the exact search was incomplete "
+                "(the notes say what is missing)",
+    "alone[]": "for a task matrix that is not square: factors that divide only some minors "
+               "yet are singular on their own, on all or part of their zero set (checked "
+               "numerically at sampled points, which the description counts); the keys of "
+               "factors[]",
     "survival[], search": "which sub-arm singularities stay singular; the numeric search "
                           "(descents, singular, explained)",
     "seconds, seconds_exact": "the time of the whole analysis and of its exact part, "
@@ -448,7 +457,11 @@ class SingularityAnalysis:
     it is not 1), ``blocks`` ``{"det_J11": ..., "det_J22": ...}`` when ``decoupled``.
     ``seconds`` is the whole analysis, ``seconds_exact`` its exact part. ``minors``,
     ``conditions``, ``survival`` and ``search`` are set when the task matrix is not square
-    (more joints than task rows, or fewer). ``task`` names the analysed rows of J (in
+    (more joints than task rows, or fewer); then ``complete`` says whether the singular sets
+listed are all there are (every minimal cover of the minors decided, see
+:mod:`dhkin.singularities.covers`), and ``alone`` holds the factors that are singular on
+their own (on all or part of their zero set, checked numerically) without dividing every
+minor. ``task`` names the analysed rows of J (in
     ``vx, vy, vz, wx, wy, wz`` order); ``determinant`` is the determinant of those rows
     when there are as many as joints, else None.
     """
@@ -469,6 +482,8 @@ class SingularityAnalysis:
     search: SearchSummary | None = None
     task: tuple[str, ...] = ("vx", "vy", "vz", "wx", "wy", "wz")
     symbolic: SymbolicParameters | None = None   # parameters="symbolic"
+    complete: bool | None = None
+    alone: tuple[Factor, ...] = ()
 
     def to_json(self) -> dict:
         """The JSON form (``dhkin singularities ROBOT --json``): expressions as strings, a
@@ -500,6 +515,8 @@ class SingularityAnalysis:
             data["conditions"] = [c.to_json() for c in self.conditions]
             data["survival"] = [s.to_json() for s in self.survival]
             data["search"] = self.search.to_json()
+            data["complete"] = self.complete
+            data["alone"] = [f.to_json() for f in self.alone]
         data["seconds"] = round(self.seconds, 3)
         data["seconds_exact"] = round(self.seconds_exact, 3)
         if self.symbolic is not None:  # the expressions in DH symbols
