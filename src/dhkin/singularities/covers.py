@@ -33,15 +33,14 @@ import sympy as sp
 
 from ..robot import Robot
 from ..tolerances import ANGLE, SEARCH_SINGULAR
-from .naming import factor_symbols
 from .solve import FactorSolver, Sampler
 
-__all__ = ["minimal_covers", "empty_reason", "singular_alone", "MAX_COVERS", "ALONE_SAMPLES"]
+__all__ = ["minimal_covers", "empty_reason", "never_zero", "singular_alone", "MAX_COVERS", "ALONE_SAMPLES"]
 
 #: The most minimal covers :func:`minimal_covers` lists (beyond: the list is incomplete).
 MAX_COVERS = 400
 #: How many points of a factor's zero set :func:`singular_alone` samples.
-ALONE_SAMPLES = 8
+ALONE_SAMPLES = 6
 
 
 def minimal_covers(holders: dict[sp.Expr, frozenset[int]], alive: list[int],
@@ -57,6 +56,7 @@ def minimal_covers(holders: dict[sp.Expr, frozenset[int]], alive: list[int],
     >>> sorted(sorted(map(str, cover)) for cover in covers), complete
     ([['a', 'c']], True)
     """
+    order = {f: i for i, f in enumerate(holders)}  # a fixed order, cheap to compare
     factors_of = {k: [f for f, minors in holders.items() if k in minors] for k in alive}
     found: set[frozenset] = set()
     budget = [50 * limit]
@@ -70,41 +70,46 @@ def minimal_covers(holders: dict[sp.Expr, frozenset[int]], alive: list[int],
             found.add(chosen)
             return True
         k = min(open_minors, key=lambda m: len(factors_of[m]))
-        return all(extend(chosen | {f}) for f in sorted(factors_of[k], key=sp.default_sort_key))
+        return all(extend(chosen | {f}) for f in factors_of[k])
 
     complete = extend(frozenset())
     minimal = [c for c in found if not any(other < c for other in found)]
-    return sorted(minimal, key=lambda c: (len(c), sorted(map(sp.default_sort_key, c)))), \
+    return sorted(minimal, key=lambda c: (len(c), sorted(order[f] for f in c))), \
         complete and len(found) <= limit
 
 
-def _never_zero(form: sp.Expr, symbols) -> bool:
-    """``|constant term| > sum of |coefficients|`` of a Fourier form in revolute joints."""
+def never_zero(form: sp.Expr) -> bool:
+    """``|constant term| > sum of |coefficients|`` of a Fourier form (a sum of numbers times
+    cosines and sines of angle sums), so that it never vanishes; False for any other form.
+
+    >>> theta = sp.Symbol("theta1")
+    >>> never_zero(2 + sp.cos(theta)), never_zero(1 + sp.cos(theta))
+    (True, False)
+    """
     constant, bound = 0.0, 0.0
-    for term in sp.Add.make_args(sp.expand(form)):
-        coefficient, rest = term.as_independent(*symbols)
-        if rest == 1:
+    for term, coefficient in sp.expand(form).as_coefficients_dict().items():
+        if term == 1:
             constant += float(coefficient)
-        elif rest.func in (sp.cos, sp.sin):
+        elif term.func in (sp.cos, sp.sin) and coefficient.is_number:
             bound += abs(float(coefficient))
         else:
             return False
     return abs(constant) > bound
 
 
-def empty_reason(robot: Robot, cover, solutions: dict) -> str | None:
+def empty_reason(robot: Robot, cover, solutions: dict, never: dict) -> str | None:
     """Why the factors of ``cover`` have no common zero inside the joint limits (see the
     module docstring), or None when no exact argument applies. ``solutions[f]`` is
-    :func:`~dhkin.singularities.naming.one_variable_solutions` of each factor."""
+    :func:`~dhkin.singularities.naming.one_variable_solutions` of each factor (``{}`` for
+    one in several joints), ``never[f]`` :func:`never_zero` of it."""
     by_joint: dict[sp.Symbol, list] = {}
     for form in cover:
-        symbols = factor_symbols(robot, form)
-        if len(symbols) == 1:
-            values = solutions[form].get(symbols[0], [])
+        if solutions[form]:
+            ((symbol, values),) = solutions[form].items()
             if not values:
                 return f"{sp.sstr(form)} has no zero in the joint range"
-            by_joint.setdefault(symbols[0], []).append((form, [float(v) for v in values]))
-        elif all(str(s).startswith("theta") for s in symbols) and _never_zero(form, symbols):
+            by_joint.setdefault(symbol, []).append((form, [float(v) for v in values]))
+        elif never[form]:
             return f"{sp.sstr(form)} is never zero (its constant outweighs its other terms)"
     for symbol, listed in by_joint.items():
         common = listed[0][1]
@@ -121,7 +126,7 @@ def singular_alone(solver: FactorSolver, sampler: Sampler,
     """The sampled points of the zero set of ``solver``'s factor (inside the limits) where
     the task rows of ``sampler`` lose rank (smallest singular value below
     :data:`~dhkin.tolerances.SEARCH_SINGULAR`), and how many points were sampled."""
-    points = [solver.sample_zero(sampler, tries=40) for _ in range(samples)]
+    points = [solver.sample_zero(sampler, tries=20) for _ in range(samples)]
     points = [q for q in points if q is not None]
     singular = [q for q in points if np.linalg.svd(sampler.jacobian(q),
                                                    compute_uv=False)[-1] < SEARCH_SINGULAR]

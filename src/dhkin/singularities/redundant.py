@@ -48,7 +48,7 @@ from ..tolerances import (
 )
 from .budget import Budget
 from .classify import classify, generic_wrist_pairs
-from .covers import empty_reason, minimal_covers, singular_alone
+from .covers import empty_reason, minimal_covers, never_zero, singular_alone
 from .exact import (
     TASK_ROWS,
     ExactConstants,
@@ -420,13 +420,14 @@ class RankVerdict:
         return self.listed and self.undecided == 0
 
 
-def _solved_cover(solvers, sampler: Sampler, starts: int = 8) -> np.ndarray | None:
+def _solved_cover(solvers, sampler: Sampler, starts: int = 3) -> np.ndarray | None:
     """A common zero inside the limits of the factors of ``solvers``: solved one factor at
     a time (:func:`~dhkin.singularities.solve.common_zero`), else by Gauss-Newton steps
     (:func:`_refine`) from a few random starts; None if neither finds one."""
-    sample = common_zero(solvers, sampler, tries=30)
+    # sets of two and three were solved one factor at a time already (covering_conditions)
+    sample = common_zero(solvers, sampler, tries=10) if len(solvers) > 3 else None
     for _ in range(starts if sample is None else 0):
-        q, residual = _refine(solvers, sampler.random_configuration(), steps=40)
+        q, residual = _refine(solvers, sampler.random_configuration(), steps=20)
         if (residual < REFINED_RESIDUAL and np.all(q >= sampler.lower)
                 and np.all(q <= sampler.upper)):
             return q
@@ -442,18 +443,22 @@ def rank_verdict(problem: RedundantProblem, factored: FactoredMinors, solvers: d
     found gives a condition), or left undecided."""
     robot = problem.robot
     covers, listed = minimal_covers(factored.holders, factored.alive)
-    solutions = {f: one_variable_solutions(robot, f, variables) for c in covers for f in c}
-    reasons, solved, undecided = [], [], 0
+    forms = {f for c in covers for f in c}
+    solutions = {f: one_variable_solutions(robot, f, variables) for f in forms}
+    never = {f: not solutions[f] and never_zero(f) for f in forms}
+    reasons, solved, undecided, keys = [], [], 0, None
     for cover in covers:
         if check:
             check()
-        reason = empty_reason(robot, cover, solutions)
+        reason = empty_reason(robot, cover, solutions, never)
         if reason is not None:
             reasons.append(reason)
             continue
         if any(known <= cover for known in witnessed):
             continue
-        ordered = tuple(sorted(cover, key=sp.default_sort_key))
+        if keys is None:  # the sort keys of long expressions are slow: computed once
+            keys = {f: sp.default_sort_key(f) for f in forms}
+        ordered = tuple(sorted(cover, key=keys.__getitem__))
         sample = (_solved_cover([solvers[f] for f in ordered], problem.sampler)
                   if len(solved) + undecided < SOLVED_COVERS else None)
         if sample is None:
