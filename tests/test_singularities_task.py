@@ -178,3 +178,16 @@ def test_a_file_without_joints_is_one_line_and_exit_2(capsys, tmp_path):
     code, out, err = _run(capsys, "singularities", str(path))
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "joint" in err
+
+
+def test_no_wrist_centre_note_is_true_for_angular_and_full_tasks():
+    """Without a wrist centre the flange is analysed, and the note says why that is the same
+    answer: only for tasks whose rank does not depend on the reference point."""
+    our = dhkin.load_robot("our")
+    for task, why in (("orientation", "same rank at every reference point"),
+                      (None, "det J is the same for every reference point")):
+        result = analyse(our, point="wrist-center", task=task)
+        note = next(n for n in result.notes if "has no wrist centre" in n)
+        assert why in note and result.point == "flange"
+    with pytest.raises(ValueError, match="depends on the reference point"):
+        analyse(our, point="wrist-center", task="position")

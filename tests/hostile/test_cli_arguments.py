@@ -151,6 +151,9 @@ BAD_OPTIONS = [
     ["distance", "planar2r"],
     ["distance", "planar2r", "--at", "0", "0", "--path", "p.csv"],
     ["singularities", "planar2r", "--point", "elbow"],
+    # no wrist centre, and a task whose rank depends on the point: refused, not re-pointed
+    ["singularities", "our", "--point", "wrist-center", "--task", "position"],
+    ["singularities", "planar3r", "--point", "wrist-center", "--task", "vx,vy"],
     ["fk", "planar2r", "--at", "0", "0", "--bogus"],
     ["bogus", "planar2r"],
     [],
@@ -169,3 +172,8 @@ def test_huge_pose_prints_in_scientific_form(tmp_path, capsys):
     code, out, err = run(capsys, "ik", "puma560", "--pose", str(path))
     assert code == 0 and "1.000000e+308" in out and "no solution" in out
     assert max(len(line) for line in out.splitlines()) < 120
+
+
+def test_no_wrist_centre_refusal_names_the_point_and_the_task(refused):
+    line = refused("singularities", "our", "--point", "wrist-center", "--task", "position")
+    assert "has no wrist centre" in line and "vx,vy,vz" in line and "flange" in line

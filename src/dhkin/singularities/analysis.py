@@ -47,6 +47,7 @@ from .exact import (
     ExactConstants,
     canonical_form,
     exact_determinant,
+    task_frame,
     task_rows,
 )
 from .factored import NormalisedFactor, determinant_pieces, factored_determinant
@@ -144,6 +145,23 @@ def _check_size(start: AnalysisSetup) -> None:
             "--numeric, or a task with as many rows as joints")
 
 
+def _no_wrist_centre(robot: Robot, rows: tuple[int, ...]) -> str:
+    """The note when a wrist centre is asked of an arm without one, for a task whose rank
+    is the same at every reference point; a one-line ValueError for a task whose rank
+    depends on the point (linear rows without all three angular ones)."""
+    task = ",".join(TASK_ROWS[r] for r in rows)
+    if not task_frame(robot, rows)[1]:
+        raise ValueError(
+            f"{robot.name} has no wrist centre (its last three joint axes do not meet in one "
+            f"point), and the rank of the task rows {task} depends on the reference point: "
+            "analyse them at the flange (drop --point wrist-center)")
+    why = ("det J is the same for every reference point" if len(rows) == 6 else
+           f"the task rows {', '.join(TASK_ROWS[r] for r in rows)} (all three angular rows, "
+           "or no linear one) have the same rank at every reference point")
+    return (f"{robot.name} has no wrist centre: its last three joint axes do not meet in one "
+            f"point, so the flange is analysed instead; {why}")
+
+
 def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
                    task: str | list | tuple | None = None,
                    exact_floats: bool = False) -> AnalysisSetup:
@@ -153,17 +171,15 @@ def analysis_setup(robot: Robot, point: str = "flange", seed: int = 0,
     rows (default :func:`default_task`), checked to be reachable."""
     notes = []
     point = _analysed_point(point)
-    if point == "wrist-center" and not robot.has_spherical_wrist:
-        notes.append(f"{robot.name} has no wrist centre: its last three joint axes do not meet "
-                     "in one point, so J does not decouple; det J is factored whole (it is the "
-                     "same for every reference point)")
-        point = "flange"
     if robot.n < 1:
         raise ValueError(f"{robot.name} has no joints: nothing to analyse")
     if not exact_floats:
         robot, snaps = snapped_table(robot)
         notes += [snap.note() for snap in snaps]
     rows = task_rows(task) if task is not None else default_task(robot, seed)
+    if point == "wrist-center" and not robot.has_spherical_wrist:
+        notes.append(_no_wrist_centre(robot, rows))
+        point = "flange"
     moved = analysed_at(robot, point, rows)
     if moved is not robot:
         robot = moved
