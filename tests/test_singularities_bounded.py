@@ -180,7 +180,10 @@ def test_numeric_json_verified(capsys, name, task):
     for group in data["sets"]:
         assert group["kind"] in ("wrist", "elbow", "shoulder", "other")
         assert group["rank_drop"] >= 1 and group["max_sigma_min"] < SEARCH_SINGULAR
-        assert len(group["null_motion"]) == robot.n
+        if len(data["task"]) < robot.n:  # generic null motions: none is the singular one
+            assert group["null_motion"] is None
+        else:
+            assert len(group["null_motion"]) == robot.n
         assert len(group["lost_motion"]) == len(data["task"])
         for configuration, sigma in zip(group["configurations_deg"], group["sigma_min"],
                                         strict=True):

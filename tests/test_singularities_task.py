@@ -191,3 +191,15 @@ def test_no_wrist_centre_note_is_true_for_angular_and_full_tasks():
         assert why in note and result.point == "flange"
     with pytest.raises(ValueError, match="depends on the reference point"):
         analyse(our, point="wrist-center", task="position")
+
+
+def test_wide_tasks_report_no_generic_null_motion():
+    """abb_irb140 at the wrist centre, position: joint 6 never moves the wrist centre, so
+    [0, 0, 0, 0, 0, 1] was printed as the null motion of every factor; a wide task has no
+    singular null motion to report (lost_motion is the singular direction)."""
+    result = analyse(dhkin.load_robot(str(ARMS / "abb_irb140.yaml")), point="wrist-center",
+                     task="position")
+    checked = [f.verification for f in result.factors if f.verification is not None]
+    assert checked and all(v.null_motion is None and len(v.lost_motion) == 3 for v in checked)
+    entry = next(f for f in result.to_json()["factors"] if "verification" in f)
+    assert entry["verification"]["null_motion"] is None

@@ -150,7 +150,8 @@ class SampledSet:
     ``configurations_deg`` (degrees; metres for prismatic joints) and ``sigma_min`` (one
     each, the SVD check), best first; ``rank_drop`` (singular values below
     :data:`~dhkin.tolerances.SEARCH_SINGULAR`), ``lost_motion`` (unit, in the task rows)
-    and ``null_motion`` (unit, one entry per joint) at the best configuration;
+    and ``null_motion`` (unit, one entry per joint; None for a task with fewer rows than
+    joints, which has null motions everywhere) at the best configuration;
     ``null_joints`` the joints (1-based) taking part in the null motion.
     """
 
@@ -160,7 +161,7 @@ class SampledSet:
     sigma_min: tuple[float, ...]
     rank_drop: int
     lost_motion: tuple[float, ...]
-    null_motion: tuple[float, ...]
+    null_motion: tuple[float, ...] | None
     null_joints: tuple[int, ...]
 
     def to_json(self) -> dict:
@@ -168,7 +169,8 @@ class SampledSet:
         return {"kind": self.kind, "description": self.description,
                 "count": len(self.configurations_deg),
                 "max_sigma_min": max(self.sigma_min), "rank_drop": self.rank_drop,
-                "lost_motion": list(self.lost_motion), "null_motion": list(self.null_motion),
+                "lost_motion": list(self.lost_motion),
+                "null_motion": None if self.null_motion is None else list(self.null_motion),
                 "null_joints": list(self.null_joints),
                 "configurations_deg": [list(q) for q in self.configurations_deg],
                 "sigma_min": list(self.sigma_min)}
@@ -225,7 +227,9 @@ def _grouped(robot: Robot, sampler: Sampler, found: list) -> tuple[SampledSet, .
             sigma_min=tuple(m[1] for m in members),
             rank_drop=int(np.sum(sigma < SEARCH_SINGULAR)),
             lost_motion=tuple(round(float(x), 12) for x in sign_normalised(u[:, len(sigma) - 1])),
-            null_motion=tuple(round(float(x), 12) for x in sign_normalised(vt[-1])),
+            # a wide task has generic null motions: the last one is not the singular one
+            null_motion=(None if len(sampler.rows) < robot.n else
+                         tuple(round(float(x), 12) for x in sign_normalised(vt[-1]))),
             null_joints=named.null_joints))
     return tuple(sorted(sets, key=lambda s: (-len(s.configurations_deg), s.kind)))
 

@@ -85,7 +85,11 @@ JSON_KEYS = {
                                           "of task; m/s and rad/s, base frame)",
     "factors[].verification.null_motion": "the unit right singular vector: joint rates "
                                           "(rad/s, m/s for a prismatic joint) that move "
-                                          "nothing in the task",
+                                          "nothing in the task; null when the task has "
+                                          "fewer rows than joints (every configuration has "
+                                          "null motions there, so the last singular vector "
+                                          "is a generic one, not the singular motion: "
+                                          "lost_motion is the singular direction)",
     "decoupled, spherical_wrist": "J factored in the wrist blocks; the arm has a wrist "
                                   "centre",
     "notes": "sentences on snapped constants, zero minors, the numeric search",
@@ -133,7 +137,8 @@ class Verification:
     ``max_sigma_min`` is the largest smallest singular value over the ``checked``
     configurations; ``rank_drop``, ``lost_motion`` (the left singular vector ``[v; omega]``
     of the smallest singular value, sign fixed by :func:`dhkin.spatial.sign_normalised`),
-    ``null_motion`` (the right one: joint rates) and ``configuration_deg`` are those of the
+    ``null_motion`` (the right one: joint rates; None for a task with fewer rows than
+    joints, whose null space is never empty) and ``configuration_deg`` are those of the
     first checked configuration.
 
     >>> Verification(2, 1e-15, 1, (1.0,) + (0.0,) * 5, (0.0,) * 6, (0.0,) * 6).passed
@@ -144,7 +149,7 @@ class Verification:
     max_sigma_min: float
     rank_drop: int
     lost_motion: tuple[float, ...]
-    null_motion: tuple[float, ...]
+    null_motion: tuple[float, ...] | None
     configuration_deg: tuple[float, ...]
 
     @property

@@ -56,7 +56,10 @@ def verify(solutions: dict, sampler: Sampler, samples=None) -> Verification | No
             rank_drop = int(np.sum(sigma < SINGULAR_VALUE))
             best = (rank_drop, sign_normalised(u[:, len(sigma) - 1]), sign_normalised(vt[-1]), q)
     rank_drop, lost, null, q = best
+    # a wide task (fewer rows than joints) has a null space everywhere: its last right
+    # singular vector is a generic null motion, not the singular one; none is reported
+    wide = len(sampler.rows) < robot.n
     return Verification(checked=len(configurations), max_sigma_min=worst, rank_drop=rank_drop,
                         lost_motion=tuple(round(float(x), 12) for x in lost),
-                        null_motion=tuple(round(float(x), 12) for x in null),
+                        null_motion=None if wide else tuple(round(float(x), 12) for x in null),
                         configuration_deg=tuple(round(math.degrees(x), 9) for x in q))
