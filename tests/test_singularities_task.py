@@ -203,3 +203,17 @@ def test_wide_tasks_report_no_generic_null_motion():
     assert checked and all(v.null_motion is None and len(v.lost_motion) == 3 for v in checked)
     entry = next(f for f in result.to_json()["factors"] if "verification" in f)
     assert entry["verification"]["null_motion"] is None
+
+
+def test_wrist_centre_notes_name_the_point_and_fold_zero_columns():
+    """At the wrist centre the sentences name the wrist centre, not the tool, and the zero
+    columns of joints 4-6 give one note each instead of 19 near-identical ones."""
+    result = analyse(dhkin.load_robot("puma560"), point="wrist-center", task="position")
+    zero = [n for n in result.notes if "identically" in n or "is zero" in n]
+    assert len(zero) == 3 and all("never moves the wrist centre" in n for n in zero)
+    abb = analyse(dhkin.load_robot(str(ARMS / "abb_irb140.yaml")), point="wrist-center",
+                  task="position")
+    elbow = abb.factor("elbow")[0]
+    assert "the tool" not in elbow.description and "the wrist centre" in elbow.description
+    orientation = analyse(dhkin.load_robot("puma560"), task="orientation")
+    assert not any("wrist centre" in n for n in orientation.notes)

@@ -51,7 +51,7 @@ from ..tolerances import (
     ZERO,
     length_tolerance,
 )
-from .geometry import shoulder_point, shoulder_point_of, wrist_point
+from .geometry import reference_noun, shoulder_point, shoulder_point_of, wrist_point
 
 __all__ = ["KINDS", "Classification", "parallel_pairs", "generic_wrist_pairs", "classify"]
 
@@ -116,8 +116,9 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
     taking_part = [columns[i] for i in range(count) if abs(null[i]) > NULL_MOTION_PART]
     null_joints = tuple(i + 1 for i in taking_part)
     first = columns[0]
+    noun = reference_noun(robot, q, rows)
     if count == 1:  # a one-joint sub-arm (a 1x1 minor): its column vanishes
-        return Classification("other", f"joint {first + 1} alone cannot move the tool in the "
+        return Classification("other", f"joint {first + 1} alone cannot move {noun} in the "
                               "task direction there (its column of the task rows vanishes)",
                               null_joints)
     if new_pairs:
@@ -142,8 +143,8 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
         return Classification("elbow", stretched, null_joints)
     if first in taking_part:
         where = _shoulder_place(robot, q, directions, points, first)
-        text = (where + f": the motion that joint {first + 1} gives the tool can be produced "
-                "by the other joints too, so one direction of tool motion is lost")
+        text = (where + f": the motion that joint {first + 1} gives {noun} can be produced "
+                f"by the other joints too, so one direction of motion of {noun} is lost")
         return Classification("shoulder", text, null_joints)
     if any(i in arm_joints for i in taking_part):
         arm = [str(i + 1) for i in taking_part if i in arm_joints]
@@ -151,7 +152,7 @@ def classify(robot: Robot, q, generic_pairs, columns: list[int] | None = None,
         joints = "joint" if len(wrist) == 1 else "joints"
         helpers = f" (with {joints} {', '.join(wrist)} of the wrist compensating)" if wrist else ""
         text = (f"the arm is stretched out or folded back: joint{'s' if len(arm) > 1 else ''} "
-                f"{' and '.join(arm)}{helpers} can move without moving the tool, and the tool "
+                f"{' and '.join(arm)}{helpers} can move without moving {noun}, and {noun} "
                 "cannot move along the line of the arm")
         return Classification("elbow", text, null_joints)
     return Classification("other", "a rank loss that none of the wrist, shoulder or elbow "

@@ -58,7 +58,8 @@ from .exact import task_frame
 
 __all__ = ["ArmPoint", "wrist_point", "shoulder_candidates", "shoulder_reach",
            "shoulder_point_of", "shoulder_point", "distance_from_axis",
-           "distance_from_shoulder_axis", "line_angle", "tool_at_wrist_centre", "analysed_at"]
+           "distance_from_shoulder_axis", "line_angle", "tool_at_wrist_centre", "analysed_at",
+           "reference_noun"]
 
 
 @dataclass(frozen=True)
@@ -109,6 +110,25 @@ def tool_at_wrist_centre(robot: Robot) -> Robot:
     tool = sp.eye(4)
     tool[:3, 3] = centre
     return Robot.of(dataclasses.replace(robot, tool=tool))
+
+
+def reference_noun(robot: Robot, q, rows=(0, 1, 2)) -> str:
+    """What the reference point of ``robot``'s flange J is called in a sentence about the
+    task rows ``rows`` (0..5): ``"the wrist centre"`` when the task has linear rows and the
+    tool point is there (as after :func:`analysed_at` moved it; checked at ``q`` (n,),
+    radians), else ``"the tool"`` (angular rows move no point).
+
+    >>> from dhkin import load_robot
+    >>> puma = load_robot("puma560")
+    >>> reference_noun(puma, np.zeros(6)), reference_noun(tool_at_wrist_centre(puma), np.zeros(6))
+    ('the tool', 'the wrist centre')
+    """
+    if robot.wrist_center_frame is None or not set(rows) & {0, 1, 2}:
+        return "the tool"
+    centre = wrist_point(robot).position(robot, q)
+    tip = reference_position(robot, q)
+    near = np.linalg.norm(centre - tip) < length_tolerance(ON_ARM_LINE, robot.length_scale)
+    return "the wrist centre" if near else "the tool"
 
 
 def analysed_at(robot: Robot, point: str, rows: tuple[int, ...]) -> Robot:

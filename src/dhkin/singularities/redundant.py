@@ -45,6 +45,7 @@ from ..tolerances import (
     REFINED_RESIDUAL,
     SEARCH_SINGULAR,
     SINGULAR_VALUE,
+    TASK_ROW_ZERO,
 )
 from .budget import Budget
 from .classify import classify, generic_wrist_pairs
@@ -58,6 +59,7 @@ from .exact import (
     task_jacobian,
 )
 from .factored import minor_index_sets
+from .geometry import reference_noun
 from .naming import degrees, factor_symbols, name_factor, one_variable_solutions
 from .notation import number_word
 from .numeric import descend
@@ -245,20 +247,39 @@ def factored_minors(problem: RedundantProblem, variables: TrigVariables,
 
 
 def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> list[str]:
-    """The notes on the minors that vanish identically."""
-    zero = [problem.labels[k] for k, (c, _) in enumerate(factored.minors) if c == 0]
-    rows = len(problem.rows)
-    if problem.wide:
-        count = number_word(rows)
-        others = (f"the other {count} joints can never move the tool in all {count} "
-                  f"{'' if rows == 6 else 'task '}directions" if rows > 1 else
-                  "the other joint can never move the tool in the task direction")
-        return [f"the minor without {out} is identically zero: {others}" for out in zero]
-    if zero:
-        n = problem.robot.n
-        return [f"{len(zero)} of the {len(factored.minors)} {n}x{n} minors are "
-                f"identically zero (those without the rows {'; '.join(zero)})"]
-    return []
+    """The notes on the minors that vanish identically: one per zero column of the task
+    rows (its joint never moves the reference point in the task directions), then the
+    others, one line each or, beyond three, one line for all."""
+    zero = [k for k, (c, _) in enumerate(factored.minors) if c == 0]
+    robot, rows = problem.robot, len(problem.rows)
+    if not problem.wide:
+        if not zero:
+            return []
+        return [f"{len(zero)} of the {len(factored.minors)} {robot.n}x{robot.n} minors are "
+                f"identically zero (those without the rows "
+                f"{'; '.join(problem.labels[k] for k in zero)})"]
+    generator = np.random.default_rng(0)  # apart from the analysis' own sampler
+    q = [generator.uniform(problem.sampler.lower, problem.sampler.upper) for _ in range(3)]
+    noun = reference_noun(robot, q[0], problem.rows)
+    size = np.max([np.abs(problem.sampler.jacobian(x)) for x in q], axis=0).max(axis=0)
+    columns = [j for j in range(robot.n) if size[j] <= TASK_ROW_ZERO * size.max()]
+    notes = []
+    for j in columns:
+        with_it = [k for k in zero if j in problem.index_sets[k][1]]
+        notes.append(f"column {j + 1} of the task rows is zero: joint {j + 1} never moves "
+                     f"{noun} in these directions, so the {_count(len(with_it), 'minor')} "
+                     "with it vanish identically")
+    rest = [k for k in zero if not set(columns) & set(problem.index_sets[k][1])]
+    count = number_word(rows)
+    others = (f"the other {count} joints can never move {noun} in all {count} "
+              f"{'' if rows == 6 else 'task '}directions" if rows > 1 else
+              f"the other joint can never move {noun} in the task direction")
+    if len(rest) <= 3:
+        return notes + [f"the minor without {problem.labels[k]} is identically zero: {others}"
+                        for k in rest]
+    return notes + [f"{len(rest)} {'other ' if columns else ''}minors are identically zero "
+                    f"(without {'; '.join(problem.labels[k] for k in rest)}): in each, "
+                    f"{others}"]
 
 
 def common_factors(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
