@@ -35,7 +35,8 @@ from ..robot import Robot
 from ..tolerances import ANGLE, SEARCH_SINGULAR
 from .solve import FactorSolver, Sampler
 
-__all__ = ["minimal_covers", "empty_reason", "never_zero", "singular_alone", "MAX_COVERS", "ALONE_SAMPLES"]
+__all__ = ["minimal_covers", "empty_reason", "never_zero", "singular_alone", "MAX_COVERS",
+           "ALONE_SAMPLES"]
 
 #: The most minimal covers :func:`minimal_covers` lists (beyond: the list is incomplete).
 MAX_COVERS = 400

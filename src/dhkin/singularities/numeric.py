@@ -12,7 +12,8 @@ From :data:`NUMERIC_STARTS` random configurations inside the joint limits (one g
 seeded: the result is reproducible) :func:`descend` takes Levenberg-Marquardt steps on a
 smooth system whose zeros are the rank-deficient configurations (``M(q) x = 0`` for a unit
 ``x``, ``M`` the task matrix turned tall; ``sigma_min`` itself is not smooth at its zero)
-until its residual is below :data:`~dhkin.tolerances.DESCENT_SINGULAR`. Each end point with ``sigma_min`` below
+until its residual is below :data:`~dhkin.tolerances.DESCENT_SINGULAR`. Each end point
+with ``sigma_min`` below
 :data:`~dhkin.tolerances.SEARCH_SINGULAR` is a singular configuration, verified by the SVD
 there; it is classed with the geometric rules of :func:`dhkin.singularities.classify.classify`
 (wrist, elbow, shoulder or other, and the sentence saying why), and the configurations with

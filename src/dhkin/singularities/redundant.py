@@ -15,12 +15,16 @@ Cauchy-Binet formula ``det(J J^T) = sum_k M_k^2``. Each minor is a
 determinant like that of a 6-joint arm (:mod:`dhkin.singularities.exact`: written in the
 middle frame, computed and factored exactly). A factor common to all minors is singular on
 its own; otherwise a set of factors that divides every minor (each minor has one of them as
-a factor) gives a singular set of lower dimension, and those sets of two and three factors
-are found exactly (:class:`~dhkin.singularities.result.Condition`). Whether *every* common
-zero of the minors is of that kind would need a primary decomposition of the ideal of the
-minors, which is out of reach of sympy in reasonable time; that part is checked
-numerically instead, by random search for rank-deficient configurations
-(:class:`~dhkin.singularities.result.SearchSummary`).
+a factor, a *cover*) gives a singular set of lower dimension
+(:class:`~dhkin.singularities.result.Condition`). The singular set is the union of the
+common zeros of the minimal covers (:mod:`dhkin.singularities.covers` lists them all):
+those of two and three factors are solved first, a numeric search (Levenberg-Marquardt
+descents to rank-deficient configurations, :func:`~dhkin.singularities.numeric.descend`)
+reads more off the factors that vanish at its singular points, and each cover left is shown
+to have no common zero by an exact argument, or solved, or counted as undecided: the result
+is ``complete`` only when none is left, and "never loses rank" is said only when every
+cover is shown empty. A factor of a cover that is singular on its own (all minors vanish on
+its zero set, or a component of it) is found by sampling its zero set.
 
 For each set of locked joints (more joints than rows), the singularities of the arm that
 remains (the factors of its minor) are checked for whether they stay singularities of the
@@ -526,8 +530,9 @@ def _verdict_notes(problem: RedundantProblem, outcome: SearchOutcome, verdict: R
                if verdict.covers else "some non-zero minor has no factor: it is a constant")
         return [f"the task rows {task} never lose rank inside the joint limits: every set of "
                 f"factors that has a factor of each non-zero minor ("
-                f"{_count(verdict.covers, 'minimal set')}) has no common zero there ({why}); checked numerically: the smallest "
-                f"singular value the numeric search reached is {outcome.smallest:.2g}"
+                f"{_count(verdict.covers, 'minimal set')}) has no common zero there ({why}); "
+                "checked numerically: the smallest singular value the numeric search reached "
+                f"is {outcome.smallest:.2g}"
                 + ("" if problem.wide else "; the position rows alone can lose rank (for "
                    "a planar arm: --task position)")]
     if verdict.complete and not outcome.unexplained:
@@ -593,7 +598,8 @@ def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: i
     ``budget`` the time limit and progress (:class:`~dhkin.singularities.budget.Budget`;
     default: no limit, ``progress`` told of each step).
     The steps: :func:`factored_minors` (the exact part), :func:`common_factors`,
-    :func:`covering_conditions`, :func:`survival`, :func:`search_conditions`.
+    :func:`covering_conditions`, :func:`survival`, :func:`search_conditions`,
+    :func:`alone_factors`, :func:`rank_verdict`.
     """
     started = time.perf_counter() if started is None else started
     problem = RedundantProblem.of(robot, tuple(range(6)) if rows is None else tuple(rows),
