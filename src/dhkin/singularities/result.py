@@ -162,7 +162,8 @@ class Verification:
         """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"checked": self.checked, "max_sigma_min": self.max_sigma_min,
                 "passed": self.passed, "rank_drop": self.rank_drop,
-                "lost_motion": list(self.lost_motion), "null_motion": list(self.null_motion),
+                "lost_motion": list(self.lost_motion),
+                "null_motion": None if self.null_motion is None else list(self.null_motion),
                 "configuration_deg": list(self.configuration_deg)}
 
 
