@@ -119,9 +119,11 @@ def reference_noun(robot: Robot, q, rows=(0, 1, 2)) -> str:
     radians), else ``"the tool"`` (angular rows move no point).
 
     >>> from dhkin import load_robot
-    >>> puma = load_robot("puma560")
-    >>> reference_noun(puma, np.zeros(6)), reference_noun(tool_at_wrist_centre(puma), np.zeros(6))
-    ('the tool', 'the wrist centre')
+    >>> puma = load_robot("puma560")    # d6 = 0: its flange is at the wrist centre
+    >>> reference_noun(puma, np.zeros(6)), reference_noun(puma, np.zeros(6), rows=(3, 4, 5))
+    ('the wrist centre', 'the tool')
+    >>> reference_noun(load_robot("ur5"), np.zeros(6))
+    'the tool'
     """
     if robot.wrist_center_frame is None or not set(rows) & {0, 1, 2}:
         return "the tool"
