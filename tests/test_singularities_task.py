@@ -178,3 +178,42 @@ def test_a_file_without_joints_is_one_line_and_exit_2(capsys, tmp_path):
     code, out, err = _run(capsys, "singularities", str(path))
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "joint" in err
+
+
+def test_no_wrist_centre_note_is_true_for_angular_and_full_tasks():
+    """Without a wrist centre the flange is analysed, and the note says why that is the same
+    answer: only for tasks whose rank does not depend on the reference point."""
+    our = dhkin.load_robot("our")
+    for task, why in (("orientation", "same rank at every reference point"),
+                      (None, "det J is the same for every reference point")):
+        result = analyse(our, point="wrist-center", task=task)
+        note = next(n for n in result.notes if "has no wrist centre" in n)
+        assert why in note and result.point == "flange"
+    with pytest.raises(ValueError, match="depends on the reference point"):
+        analyse(our, point="wrist-center", task="position")
+
+
+def test_wide_tasks_report_no_generic_null_motion():
+    """abb_irb140 at the wrist centre, position: joint 6 never moves the wrist centre, so
+    [0, 0, 0, 0, 0, 1] was printed as the null motion of every factor; a wide task has no
+    singular null motion to report (lost_motion is the singular direction)."""
+    result = analyse(dhkin.load_robot(str(ARMS / "abb_irb140.yaml")), point="wrist-center",
+                     task="position")
+    checked = [f.verification for f in result.factors if f.verification is not None]
+    assert checked and all(v.null_motion is None and len(v.lost_motion) == 3 for v in checked)
+    entry = next(f for f in result.to_json()["factors"] if "verification" in f)
+    assert entry["verification"]["null_motion"] is None
+
+
+def test_wrist_centre_notes_name_the_point_and_fold_zero_columns():
+    """At the wrist centre the sentences name the wrist centre, not the tool, and the zero
+    columns of joints 4-6 give one note each instead of 19 near-identical ones."""
+    result = analyse(dhkin.load_robot("puma560"), point="wrist-center", task="position")
+    zero = [n for n in result.notes if "identically" in n or "is zero" in n]
+    assert len(zero) == 3 and all("never moves the wrist centre" in n for n in zero)
+    abb = analyse(dhkin.load_robot(str(ARMS / "abb_irb140.yaml")), point="wrist-center",
+                  task="position")
+    elbow = abb.factor("elbow")[0]
+    assert "the tool" not in elbow.description and "the wrist centre" in elbow.description
+    orientation = analyse(dhkin.load_robot("puma560"), task="orientation")
+    assert not any("wrist centre" in n for n in orientation.notes)

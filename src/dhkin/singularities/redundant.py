@@ -15,12 +15,16 @@ Cauchy-Binet formula ``det(J J^T) = sum_k M_k^2``. Each minor is a
 determinant like that of a 6-joint arm (:mod:`dhkin.singularities.exact`: written in the
 middle frame, computed and factored exactly). A factor common to all minors is singular on
 its own; otherwise a set of factors that divides every minor (each minor has one of them as
-a factor) gives a singular set of lower dimension, and those sets of two and three factors
-are found exactly (:class:`~dhkin.singularities.result.Condition`). Whether *every* common
-zero of the minors is of that kind would need a primary decomposition of the ideal of the
-minors, which is out of reach of sympy in reasonable time; that part is checked
-numerically instead, by random search for rank-deficient configurations
-(:class:`~dhkin.singularities.result.SearchSummary`).
+a factor, a *cover*) gives a singular set of lower dimension
+(:class:`~dhkin.singularities.result.Condition`). The singular set is the union of the
+common zeros of the minimal covers (:mod:`dhkin.singularities.covers` lists them all):
+those of two and three factors are solved first, a numeric search (Levenberg-Marquardt
+descents to rank-deficient configurations, :func:`~dhkin.singularities.numeric.descend`)
+reads more off the factors that vanish at its singular points, and each cover left is shown
+to have no common zero by an exact argument, or solved, or counted as undecided: the result
+is ``complete`` only when none is left, and "never loses rank" is said only when every
+cover is shown empty. A factor of a cover that is singular on its own (all minors vanish on
+its zero set, or a component of it) is found by sampling its zero set.
 
 For each set of locked joints (more joints than rows), the singularities of the arm that
 remains (the factors of its minor) are checked for whether they stay singularities of the
@@ -45,9 +49,11 @@ from ..tolerances import (
     REFINED_RESIDUAL,
     SEARCH_SINGULAR,
     SINGULAR_VALUE,
+    TASK_ROW_ZERO,
 )
 from .budget import Budget
 from .classify import classify, generic_wrist_pairs
+from .covers import empty_reason, minimal_covers, never_zero, singular_alone
 from .exact import (
     TASK_ROWS,
     ExactConstants,
@@ -57,6 +63,7 @@ from .exact import (
     task_jacobian,
 )
 from .factored import minor_index_sets
+from .geometry import reference_noun
 from .naming import degrees, factor_symbols, name_factor, one_variable_solutions
 from .notation import number_word
 from .numeric import descend
@@ -67,10 +74,15 @@ from .verify import verify
 
 __all__ = ["analyse_redundant", "RedundantProblem", "FactoredMinors", "SearchOutcome",
            "factored_minors", "common_factors", "covering_conditions", "survival",
-           "search_conditions"]
+           "search_conditions", "RankVerdict", "rank_verdict", "alone_factors"]
 
 #: How many random starts the numeric search descends from.
-SEARCH_STARTS = 12
+SEARCH_STARTS = 48
+#: The most Levenberg-Marquardt steps of one descent of the numeric search.
+SEARCH_STEPS = 80
+#: The most minimal covers left undecided by the sets of two and three factors and the
+#: numeric search that are solved one by one (:func:`~dhkin.singularities.solve.common_zero`).
+SOLVED_COVERS = 60
 
 
 @dataclass(frozen=True)
@@ -154,8 +166,9 @@ def _sigma_min(sampler: Sampler, q) -> float:
     return float(np.linalg.svd(sampler.jacobian(q), compute_uv=False)[-1])
 
 
-def _search_singular(robot: Robot, sampler: Sampler, starts: int, steps: int = 60):
-    """Local descents of the smallest singular value of the task rows from random starts
+def _search_singular(robot: Robot, sampler: Sampler, starts: int,
+                     steps: int = SEARCH_STEPS):
+    """Local descents to rank-deficient configurations of the task rows from random starts
     (:func:`~dhkin.singularities.numeric.descend`): ``(q, sigma_min)`` for each start."""
     ends, sigmas = descend(sampler, [sampler.random_configuration() for _ in range(starts)],
                            steps)
@@ -238,20 +251,39 @@ def factored_minors(problem: RedundantProblem, variables: TrigVariables,
 
 
 def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> list[str]:
-    """The notes on the minors that vanish identically."""
-    zero = [problem.labels[k] for k, (c, _) in enumerate(factored.minors) if c == 0]
-    rows = len(problem.rows)
-    if problem.wide:
-        count = number_word(rows)
-        others = (f"the other {count} joints can never move the tool in all {count} "
-                  f"{'' if rows == 6 else 'task '}directions" if rows > 1 else
-                  "the other joint can never move the tool in the task direction")
-        return [f"the minor without {out} is identically zero: {others}" for out in zero]
-    if zero:
-        n = problem.robot.n
-        return [f"{len(zero)} of the {len(factored.minors)} {n}x{n} minors are "
-                f"identically zero (those without the rows {'; '.join(zero)})"]
-    return []
+    """The notes on the minors that vanish identically: one per zero column of the task
+    rows (its joint never moves the reference point in the task directions), then the
+    others, one line each or, beyond three, one line for all."""
+    zero = [k for k, (c, _) in enumerate(factored.minors) if c == 0]
+    robot, rows = problem.robot, len(problem.rows)
+    if not problem.wide:
+        if not zero:
+            return []
+        return [f"{len(zero)} of the {len(factored.minors)} {robot.n}x{robot.n} minors are "
+                f"identically zero (those without the rows "
+                f"{'; '.join(problem.labels[k] for k in zero)})"]
+    generator = np.random.default_rng(0)  # apart from the analysis' own sampler
+    q = [generator.uniform(problem.sampler.lower, problem.sampler.upper) for _ in range(3)]
+    noun = reference_noun(robot, q[0], problem.rows)
+    size = np.max([np.abs(problem.sampler.jacobian(x)) for x in q], axis=0).max(axis=0)
+    columns = [j for j in range(robot.n) if size[j] <= TASK_ROW_ZERO * size.max()]
+    notes = []
+    for j in columns:
+        with_it = [k for k in zero if j in problem.index_sets[k][1]]
+        notes.append(f"column {j + 1} of the task rows is zero: joint {j + 1} never moves "
+                     f"{noun} in these directions, so the {_count(len(with_it), 'minor')} "
+                     "with it vanish identically")
+    rest = [k for k in zero if not set(columns) & set(problem.index_sets[k][1])]
+    count = number_word(rows)
+    others = (f"the other {count} joints can never move {noun} in all {count} "
+              f"{'' if rows == 6 else 'task '}directions" if rows > 1 else
+              f"the other joint can never move {noun} in the task direction")
+    if len(rest) <= 3:
+        return notes + [f"the minor without {problem.labels[k]} is identically zero: {others}"
+                        for k in rest]
+    return notes + [f"{len(rest)} {'other ' if columns else ''}minors are identically zero "
+                    f"(without {'; '.join(problem.labels[k] for k in rest)}): in each, "
+                    f"{others}"]
 
 
 def common_factors(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
@@ -387,9 +419,148 @@ def search_conditions(problem: RedundantProblem, factored: FactoredMinors, solve
                          tuple(unexplained), min((s for _, s in found), default=float("inf")))
 
 
-def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
-                  exact_found: bool) -> list[str]:
-    """The notes on the numeric search (and on a task that never loses rank)."""
+@dataclass(frozen=True)
+class RankVerdict:
+    """What the minimal covers (:func:`~dhkin.singularities.covers.minimal_covers`) say:
+    ``covers`` how many, ``listed`` whether all were enumerated, ``undecided`` how many are
+    neither shown empty (an exact argument) nor have a witness (a condition, a common
+    factor's zero, or a factor singular alone on its whole zero set), ``reasons`` the
+    arguments of the empty ones, ``solved`` the conditions found by solving covers one by
+    one. ``never`` when every cover is shown empty (the task rows never lose rank)."""
+
+    covers: int
+    listed: bool
+    undecided: int
+    reasons: tuple[str, ...]
+    solved: tuple[Condition, ...]
+
+    @property
+    def never(self) -> bool:
+        """Every minimal cover was listed and shown to have no common zero."""
+        return self.listed and len(self.reasons) == self.covers
+
+    @property
+    def complete(self) -> bool:
+        """Every minimal cover was listed and decided."""
+        return self.listed and self.undecided == 0
+
+
+def _solved_cover(solvers, sampler: Sampler, starts: int = 3) -> np.ndarray | None:
+    """A common zero inside the limits of the factors of ``solvers``: solved one factor at
+    a time (:func:`~dhkin.singularities.solve.common_zero`), else by Gauss-Newton steps
+    (:func:`_refine`) from a few random starts; None if neither finds one."""
+    # sets of two and three were solved one factor at a time already (covering_conditions)
+    sample = common_zero(solvers, sampler, tries=10) if len(solvers) > 3 else None
+    for _ in range(starts if sample is None else 0):
+        q, residual = _refine(solvers, sampler.random_configuration(), steps=20)
+        if (residual < REFINED_RESIDUAL and np.all(q >= sampler.lower)
+                and np.all(q <= sampler.upper)):
+            return q
+    return sample
+
+
+def rank_verdict(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                 variables: TrigVariables, witnessed, generic_pairs,
+                 check=None) -> RankVerdict:
+    """Every minimal cover either shown empty (:func:`~dhkin.singularities.covers.
+    empty_reason`), or witnessed (``witnessed``: the factor sets known to have a common
+    zero, or to lie in a singular set), or solved (:data:`SOLVED_COVERS` at most; each
+    found gives a condition), or left undecided."""
+    robot = problem.robot
+    covers, listed = minimal_covers(factored.holders, factored.alive)
+    forms = {f for c in covers for f in c}
+    solutions = {f: one_variable_solutions(robot, f, variables) for f in forms}
+    never = {f: not solutions[f] and never_zero(f) for f in forms}
+    reasons, solved, undecided, keys = [], [], 0, None
+    for cover in covers:
+        if check:
+            check()
+        reason = empty_reason(robot, cover, solutions, never)
+        if reason is not None:
+            reasons.append(reason)
+            continue
+        if any(known <= cover for known in witnessed):
+            continue
+        if keys is None:  # the sort keys of long expressions are slow: computed once
+            keys = {f: sp.default_sort_key(f) for f in forms}
+        ordered = tuple(sorted(cover, key=keys.__getitem__))
+        sample = (_solved_cover([solvers[f] for f in ordered], problem.sampler)
+                  if len(solved) + undecided < SOLVED_COVERS else None)
+        if sample is None:
+            undecided += 1
+            continue
+        solved.append(_condition(problem, factored, ordered, sample, generic_pairs))
+    return RankVerdict(len(covers), listed, undecided, tuple(reasons), tuple(solved))
+
+
+def alone_factors(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
+                  conditions, generic_pairs) -> tuple[list[Factor], set]:
+    """The factors of the conditions that are singular on their own although they do not
+    divide every minor (:func:`~dhkin.singularities.covers.singular_alone`), as factors
+    classed and checked at the singular samples; and those singular at every sample."""
+    robot, sampler, common = problem.robot, problem.sampler, set(factored.common)
+    forms = sorted({f for c in conditions for f in c.factors} - common,
+                   key=sp.default_sort_key)
+    found, whole = [], set()
+    for form in forms:
+        singular, sampled = singular_alone(solvers[form], sampler)
+        if not singular:
+            continue
+        part = ("on the whole of its zero set" if len(singular) == sampled else
+                "on part of its zero set (a component)")
+        if len(singular) == sampled:
+            whole.add(form)
+        named = classify(robot, singular[0], generic_pairs,
+                         problem.columns(min(factored.holders[form])), problem.rows)
+        found.append(Factor(
+            expression=form, variables=factor_symbols(robot, form), kind=named.kind,
+            description=(f"singular on its own {part}, though it divides only some minors: "
+                         f"at {len(singular)} of {sampled} sampled points of its zero set "
+                         "the task rows lose rank (checked numerically); " + named.description),
+            verification=verify({}, sampler, singular)))
+    return found, whole
+
+
+def _verdict_notes(problem: RedundantProblem, outcome: SearchOutcome, verdict: RankVerdict,
+                   found: bool) -> list[str]:
+    """The notes on whether the singular sets listed are all there are."""
+    task = ", ".join(problem.task)
+    if verdict.never and not outcome.singular:
+        why = ("; ".join(verdict.reasons[:3]) + ("; ..." if len(verdict.reasons) > 3 else "")
+               if verdict.covers else "some non-zero minor has no factor: it is a constant")
+        return [f"the task rows {task} never lose rank inside the joint limits: every set of "
+                f"factors that has a factor of each non-zero minor ("
+                f"{_count(verdict.covers, 'minimal set')}) has no common zero there ({why}); "
+                "checked numerically: the smallest singular value the numeric search reached "
+                f"is {outcome.smallest:.2g}"
+                + ("" if problem.wide else "; the position rows alone can lose rank (for "
+                   "a planar arm: --task position)")]
+    if verdict.complete and not outcome.unexplained:
+        return [f"the singular sets are complete: each minimal set of factors that has a "
+                f"factor of every non-zero minor ({_count(verdict.covers, 'set')}) is listed, "
+                "lies in a factor singular on its own, or has no common zero inside the joint "
+                "limits"]
+    missing = (f"{verdict.undecided} of the {_count(verdict.covers, 'minimal set')} of "
+               "factors that have a factor of every non-zero minor "
+               f"{'was' if verdict.undecided == 1 else 'were'} neither solved nor shown to "
+               "have no common zero" if verdict.listed else
+               f"there are more than {verdict.covers} minimal sets of factors that have a "
+               "factor of every non-zero minor, too many to decide each")
+    note = f"the exact search is incomplete: {missing}, so singular sets may be missing"
+    if not found:
+        note += ("; the numeric search found no singular configuration either (smallest "
+                 f"singular value reached: {outcome.smallest:.2g}), which does not prove "
+                 f"that the task rows {task} never lose rank")
+    return [note]
+
+
+def _count(count: int, noun: str) -> str:
+    """``"1 set"``, ``"2 sets"``."""
+    return f"{count} {noun}{'' if count == 1 else 's'}"
+
+
+def _search_notes(outcome: SearchOutcome) -> list[str]:
+    """The notes on the numeric search."""
     notes = []
     if outcome.conditions:
         count = len(outcome.conditions)
@@ -408,17 +579,11 @@ def _search_notes(problem: RedundantProblem, outcome: SearchOutcome,
         notes.append("a singular configuration of the numeric search that no exact condition "
                      "explains (numeric only): " + ", ".join(f"{x:.4f}" for x in degrees(q))
                      + " deg")
-    if not exact_found and not outcome.conditions and not outcome.singular:
-        # the negative answer, checked numerically: no descent came near a singularity
-        notes.append(f"the task rows {', '.join(problem.task)} never lose rank: no factor "
-                     "divides every minor and no set of two or three factors covers them all, "
-                     f"and the smallest singular value the numeric search reached is "
-                     f"{outcome.smallest:.2g}"
-                     + ("" if problem.wide else "; the position rows alone can lose rank (for "
-                        "a planar arm: --task position)"))
-    notes.append(f"numeric search: {outcome.descents} descents of the smallest singular value "
-                 f"from random starts reached {outcome.singular} singular configurations; "
-                 f"{outcome.explained} of them satisfy a condition found exactly")
+    notes.append(f"numeric search: {outcome.descents} Levenberg-Marquardt descents to a rank "
+                 f"loss from random starts reached "
+                 f"{_count(outcome.singular, 'singular configuration')}; {outcome.explained} "
+                 f"of them {'satisfies' if outcome.explained == 1 else 'satisfy'} a condition "
+                 "found exactly")
     return notes
 
 
@@ -433,7 +598,8 @@ def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: i
     ``budget`` the time limit and progress (:class:`~dhkin.singularities.budget.Budget`;
     default: no limit, ``progress`` told of each step).
     The steps: :func:`factored_minors` (the exact part), :func:`common_factors`,
-    :func:`covering_conditions`, :func:`survival`, :func:`search_conditions`.
+    :func:`covering_conditions`, :func:`survival`, :func:`search_conditions`,
+    :func:`alone_factors`, :func:`rank_verdict`.
     """
     started = time.perf_counter() if started is None else started
     problem = RedundantProblem.of(robot, tuple(range(6)) if rows is None else tuple(rows),
@@ -454,14 +620,25 @@ def analyse_redundant(robot: Robot, point: str, notes=(), progress=None, seed: i
     survived = survival(problem, factored, solvers, generic_pairs)
     budget.stage("the numeric search")
     outcome = search_conditions(problem, factored, solvers, exact_conditions, generic_pairs)
-    notes = (list(notes) + _zero_minor_notes(problem, factored)
-             + _search_notes(problem, outcome, bool(factors or exact_conditions)))
+    budget.stage("the factors singular on their own")
+    conditions = list(exact_conditions) + list(outcome.conditions)
+    alone, whole = alone_factors(problem, factored, solvers, conditions, generic_pairs)
+    budget.stage("the sets of factors that cover every minor")
+    witnessed = ([frozenset(c.factors) for c in conditions] + [frozenset({f}) for f in whole]
+                 + [frozenset({f.expression}) for f in factors if f.verification is not None])
+    verdict = rank_verdict(problem, factored, solvers, variables, witnessed, generic_pairs,
+                           budget.check)
+    conditions += verdict.solved
+    notes = (list(notes) + _zero_minor_notes(problem, factored) + _search_notes(outcome)
+             + _verdict_notes(problem, outcome, verdict,
+                              bool(factors or conditions or alone)))
     return SingularityAnalysis(
         robot=robot, point=point, determinant=None, constant=sp.Integer(1), factors=factors,
         blocks=None, decoupled=False, notes=notes, seconds=time.perf_counter() - started,
         seconds_exact=exact_seconds,
         minors=tuple(Minor(problem.labels[k], c, forms)
                      for k, (c, forms) in enumerate(factored.minors)),
-        conditions=tuple(exact_conditions) + outcome.conditions, survival=tuple(survived),
+        conditions=tuple(conditions), survival=tuple(survived),
+        complete=verdict.complete and not outcome.unexplained, alone=tuple(alone),
         search=SearchSummary(descents=outcome.descents, singular=outcome.singular,
                              explained=outcome.explained), task=problem.task)

@@ -85,7 +85,11 @@ JSON_KEYS = {
                                           "of task; m/s and rad/s, base frame)",
     "factors[].verification.null_motion": "the unit right singular vector: joint rates "
                                           "(rad/s, m/s for a prismatic joint) that move "
-                                          "nothing in the task",
+                                          "nothing in the task; null when the task has "
+                                          "fewer rows than joints (every configuration has "
+                                          "null motions there, so the last singular vector "
+                                          "is a generic one, not the singular motion: "
+                                          "lost_motion is the singular direction)",
     "decoupled, spherical_wrist": "J factored in the wrist blocks; the arm has a wrist "
                                   "centre",
     "notes": "sentences on snapped constants, zero minors, the numeric search",
@@ -95,6 +99,15 @@ JSON_KEYS = {
     "conditions[]": "sets of factors that vanish together so that every minor does: "
                     "factors, condition, kinds, description, sigma_min, rank_drop, "
                     "configuration_deg (a witness, degrees)",
+    "complete": "for a task matrix that is not square: true when the singular sets listed "
+                "(factors, alone, conditions) are all there are: every minimal set of factors "
+                "with a factor of each non-zero minor was listed, lies in one of them, or was "
+                "shown to have no common zero; false when the exact search was incomplete "
+                "(the notes say what is missing)",
+    "alone[]": "for a task matrix that is not square: factors that divide only some minors "
+               "yet are singular on their own, on all or part of their zero set (checked "
+               "numerically at sampled points, which the description counts); the keys of "
+               "factors[]",
     "survival[], search": "which sub-arm singularities stay singular; the numeric search "
                           "(descents, singular, explained)",
     "seconds, seconds_exact": "the time of the whole analysis and of its exact part, "
@@ -124,7 +137,8 @@ class Verification:
     ``max_sigma_min`` is the largest smallest singular value over the ``checked``
     configurations; ``rank_drop``, ``lost_motion`` (the left singular vector ``[v; omega]``
     of the smallest singular value, sign fixed by :func:`dhkin.spatial.sign_normalised`),
-    ``null_motion`` (the right one: joint rates) and ``configuration_deg`` are those of the
+    ``null_motion`` (the right one: joint rates; None for a task with fewer rows than
+    joints, whose null space is never empty) and ``configuration_deg`` are those of the
     first checked configuration.
 
     >>> Verification(2, 1e-15, 1, (1.0,) + (0.0,) * 5, (0.0,) * 6, (0.0,) * 6).passed
@@ -135,7 +149,7 @@ class Verification:
     max_sigma_min: float
     rank_drop: int
     lost_motion: tuple[float, ...]
-    null_motion: tuple[float, ...]
+    null_motion: tuple[float, ...] | None
     configuration_deg: tuple[float, ...]
 
     @property
@@ -148,7 +162,8 @@ class Verification:
         """The JSON form (plain numbers, lists and strings; see the module docstring)."""
         return {"checked": self.checked, "max_sigma_min": self.max_sigma_min,
                 "passed": self.passed, "rank_drop": self.rank_drop,
-                "lost_motion": list(self.lost_motion), "null_motion": list(self.null_motion),
+                "lost_motion": list(self.lost_motion),
+                "null_motion": None if self.null_motion is None else list(self.null_motion),
                 "configuration_deg": list(self.configuration_deg)}
 
 
@@ -448,7 +463,11 @@ class SingularityAnalysis:
     it is not 1), ``blocks`` ``{"det_J11": ..., "det_J22": ...}`` when ``decoupled``.
     ``seconds`` is the whole analysis, ``seconds_exact`` its exact part. ``minors``,
     ``conditions``, ``survival`` and ``search`` are set when the task matrix is not square
-    (more joints than task rows, or fewer). ``task`` names the analysed rows of J (in
+    (more joints than task rows, or fewer); then ``complete`` says whether the singular sets
+listed are all there are (every minimal cover of the minors decided, see
+:mod:`dhkin.singularities.covers`), and ``alone`` holds the factors that are singular on
+their own (on all or part of their zero set, checked numerically) without dividing every
+minor. ``task`` names the analysed rows of J (in
     ``vx, vy, vz, wx, wy, wz`` order); ``determinant`` is the determinant of those rows
     when there are as many as joints, else None.
     """
@@ -469,6 +488,8 @@ class SingularityAnalysis:
     search: SearchSummary | None = None
     task: tuple[str, ...] = ("vx", "vy", "vz", "wx", "wy", "wz")
     symbolic: SymbolicParameters | None = None   # parameters="symbolic"
+    complete: bool | None = None
+    alone: tuple[Factor, ...] = ()
 
     def to_json(self) -> dict:
         """The JSON form (``dhkin singularities ROBOT --json``): expressions as strings, a
@@ -500,6 +521,8 @@ class SingularityAnalysis:
             data["conditions"] = [c.to_json() for c in self.conditions]
             data["survival"] = [s.to_json() for s in self.survival]
             data["search"] = self.search.to_json()
+            data["complete"] = self.complete
+            data["alone"] = [f.to_json() for f in self.alone]
         data["seconds"] = round(self.seconds, 3)
         data["seconds_exact"] = round(self.seconds_exact, 3)
         if self.symbolic is not None:  # the expressions in DH symbols
