@@ -108,8 +108,15 @@ JSON_KEYS = {
                "yet are singular on their own, on all or part of their zero set (checked "
                "numerically at sampled points, which the description counts); the keys of "
                "factors[]",
-    "survival[], search": "which sub-arm singularities stay singular; the numeric search "
-                          "(descents, singular, explained)",
+    "survival[]": "for a task matrix with more columns than rows: each singularity of a "
+                  "sub-arm with joints locked (one factor of its minor) and whether the whole "
+                  "arm keeps it: locked (the joints held), factor (a string), kind, survives "
+                  "(true when the factor divides every minor: the singularity stays), "
+                  "sigma_min_locked and sigma_min_redundant (the smallest singular values of "
+                  "the sub-arm's and the whole arm's task rows, in the units of J, at "
+                  "configuration_deg, a zero of the factor, degrees)",
+    "search": "the numeric search: descents (seeded starts), singular (how many reached a "
+              "rank loss), explained (how many of those satisfy a condition found exactly)",
     "seconds, seconds_exact": "the time of the whole analysis and of its exact part, "
                               "seconds",
     "parameters, cancelled": "--symbolic-parameters: each DH symbol's value (metres, "
