@@ -15,6 +15,7 @@ from dhkin import load_robot
 from dhkin.cli import main
 from dhkin.measures import smallest_singular_value
 from dhkin.model.paths import PathFileError, read_path
+from dhkin.singularities.exact import task_rows
 from dhkin.singularities.geometry import shoulder_point_of, wrist_point
 from dhkin.singularities.proximity import distance, distance_model, path_distances
 
@@ -293,3 +294,117 @@ def test_distance_model_is_cached_per_table():
     assert distance_model(load_robot("our")) is distance_model(arm)
     renamed = dataclasses.replace(arm, name="OUR, renamed")
     assert distance_model(renamed) is not distance_model(arm)
+
+
+# ----- the nearest point where a factor's gradient vanishes (review item 3) ----------------
+
+def _wrap_rad(x):
+    return (x + np.pi) % (2 * np.pi) - np.pi
+
+
+def _onto_set(compiled, x, iterations=60, h=1e-6):
+    """Gauss-Newton onto the zero set (least-norm steps, finite-difference gradients)."""
+    n = x.shape[1]
+    for _ in range(iterations):
+        f = compiled.values(x)
+        g = np.stack([(compiled.values(x + h * e) - compiled.values(x - h * e)) / (2 * h)
+                      for e in np.eye(n)], axis=-1)
+        step = np.einsum("sij,sj->si", np.linalg.pinv(g, rcond=1e-10), f)
+        size = np.linalg.norm(step, axis=1, keepdims=True)
+        x = x - step * np.minimum(1.0, 0.5 / np.maximum(size, 1e-300))
+    return x, g
+
+
+def searched_distance(compiled, q, starts=200, rounds=40, seed=0):
+    """An independent search (rad) of the nearest point of the set to ``q`` (n,): random
+    starts on the torus around ``q``, Gauss-Newton onto the set, then steps along the
+    set's tangent space towards ``q`` with re-projection; the smallest wrapped distance
+    of a point where every factor is below 1e-9."""
+    x = q + np.random.default_rng(seed).uniform(-np.pi, np.pi, (starts, q.size))
+    x, g = _onto_set(compiled, x)
+    for _ in range(rounds):
+        d = _wrap_rad(q - x)
+        normal = np.einsum("sij,sj->si", np.linalg.pinv(np.swapaxes(g, 1, 2), rcond=1e-10), d)
+        x, g = _onto_set(compiled, x + 0.5 * (d - np.einsum("sij,si->sj", g, normal)), 8)
+    gaps = np.linalg.norm(_wrap_rad(x - q), axis=1)
+    gaps[np.max(np.abs(compiled.values(x)), axis=1) >= 1e-9] = np.inf
+    return float(gaps.min())
+
+
+def assert_nearest_is_checked(robot, entry, task=None):
+    """The nearest point is on the set and singular for the task rows."""
+    assert np.isfinite(entry.joint_distance_deg).all()
+    assert np.max(entry.residual) < 1e-9 and np.max(entry.sigma_min_nearest) < 1e-8
+    at = distance(robot, np.radians(entry.nearest_deg), task=task)
+    assert np.max(at.sigma_min) < 1e-8
+
+
+@pytest.mark.parametrize(("q_deg", "expected"), [
+    ([10, 20, 30, 40, 50, 60], np.hypot(50.0, 90.0 / np.sqrt(3))),
+    ([10, 20, 30, 40, 0, 60], 90.0 / np.sqrt(3))])
+def test_ur5_orientation_where_the_sum_is_at_its_extremum(q_deg, expected):
+    """sin(theta2 + theta3 + theta4) = 1: its gradient vanishes at q (the projection had
+    no direction, and the distance was inf). The set sin(theta5) = 0 and theta2 + theta3 +
+    theta4 = k pi is flat: the nearest point is theta5 = 0 and the sum moved to 0 or 180
+    deg, shared equally by the three joints."""
+    ur5 = load_robot("ur5")
+    (entry,) = distance(ur5, np.radians(q_deg), task="orientation").factors
+    assert float(entry.joint_distance_deg) == pytest.approx(expected, abs=1e-7)
+    assert_nearest_is_checked(ur5, entry, "orientation")
+    data = entry.to_json()
+    assert data["residual"] < 1e-9 and data["joint_distance_deg"] is not None
+
+
+def test_wam6_listing_vx_at_zero():
+    """cos(theta1) = 1 at zero: a maximum of one factor of the condition."""
+    wam = load_robot("wam6_listing")
+    (entry,) = distance(wam, np.zeros(6), task="vx").factors
+    assert_nearest_is_checked(wam, entry, "vx")
+    compiled = distance_model(wam, (0,)).sets[0]
+    assert float(entry.joint_distance_deg) <= np.degrees(
+        searched_distance(compiled, np.zeros(6))) + 1e-6
+
+
+SHIPPED = ["our", "planar3r", "puma560", "ur5", "wam6", "wam6_listing", "wam7"]
+
+
+@pytest.mark.parametrize(("name", "task"), [(name, None) for name in SHIPPED] + [
+    ("ur5", "orientation"), ("wam6_listing", "vx"), ("planar3r", "vx,vy"),
+    ("planar2r", "vx")])
+def test_distance_is_never_beaten_by_an_independent_search(name, task):
+    """At zero and at random configurations: finite, and never more than 1e-6 deg above
+    the nearest point an independent search finds."""
+    robot = load_robot(name)
+    q = np.random.default_rng(8).uniform(-np.pi, np.pi, (4, robot.n))
+    q[0] = 0.0
+    result = distance(robot, q, task=task)
+    model = distance_model(robot, None if task is None else task_rows(task))
+    assert result.factors
+    for compiled, entry in zip(model.sets, result.factors, strict=True):
+        assert np.all(np.isfinite(entry.joint_distance_deg)), entry.expression
+        assert np.max(entry.residual) < 1e-9
+        for row, found in zip(q, entry.joint_distance_deg, strict=True):
+            searched = np.degrees(searched_distance(compiled, row))
+            assert found <= searched + 1e-6, (entry.expression, np.degrees(row))
+
+
+def test_a_set_without_a_nearest_point_reports_no_checks(monkeypatch):
+    """A set where no point is found (here one without real zeros, cos(theta1) + 2): the
+    distance is inf and the checks are NaN (JSON null), never a check at another point."""
+    import sympy as sp
+
+    from dhkin.singularities import proximity
+    from dhkin.singularities.compiled import SingularSet, compile_set
+
+    arm = load_robot("planar2r")
+    model = distance_model(arm, (0, 1))
+    empty = compile_set(arm, SingularSet((sp.cos(arm.symbols[0]) + 2,), "cos(theta1) + 2",
+                                         "other"))
+    fake = dataclasses.replace(model, sets=(empty,), plans=(None,))
+    monkeypatch.setattr(proximity, "distance_model", lambda robot, rows=None: fake)
+    (entry,) = proximity.distance(arm, np.radians([10.0, 20.0])).factors
+    data = entry.to_json()
+    assert data["joint_distance_deg"] is None and data["residual"] is None
+    assert data["sigma_min_nearest"] is None and data["nearest_within_limits"] is False
+    (on_path,) = proximity.path_distances(arm, np.radians([[10.0, 20.0]])).factors
+    assert on_path.to_json()["residual"] is None

@@ -14,6 +14,16 @@ of a :class:`~dhkin.singularities.compiled.CompiledSet`.
   through ``q`` along that joint meets the zero set (:func:`line_meetings`, closed form).
   A point counts only when every factor there is below
   :data:`dhkin.tolerances.ON_ZERO_SET`; the nearest one found is kept.
+* **Where those starts are not enough**: at a start where a factor's gradient vanishes
+  (``sin(theta2 + theta3 + theta4) = 1``, ``cos(theta1) = 1``: a local extremum of the
+  factor) the linearised zero set is empty and the projection has no direction, and a
+  condition of several factors (or a set of isolated points) has several local nearest
+  points. So a condition of several factors always, and a single factor wherever no start
+  converged, is also started from the coordinate starts of :func:`coordinate_starts`
+  (``q`` moved along each joint of the set by +-0.1 rad, +-90 and 180 degrees), all in one
+  batch (:func:`descend_all`). The distance is then finite for every non-empty set in the
+  tests (``tests/test_singularities_proximity.py`` compares it with an independent
+  search), but a projection is a local method: it is the nearest of the points found.
 """
 
 from __future__ import annotations
@@ -26,7 +36,8 @@ from ..spatial import wrap_to_pi
 from ..tolerances import ANGLE, ON_ZERO_SET, PROJECTION_STEP
 from .compiled import CompiledSet
 
-__all__ = ["nearest", "line_meetings", "project", "newton"]
+__all__ = ["nearest", "line_meetings", "project", "newton", "coordinate_starts",
+           "descend_all"]
 
 #: The smallest divisor of a step's size (no division by zero; any value below 0.5 gives
 #: the same damped steps).
@@ -189,9 +200,58 @@ def _every_meeting(compiled: CompiledSet, q: np.ndarray) -> list[np.ndarray]:
     return starts
 
 
+#: The moves (rad) of :func:`coordinate_starts` along each joint of a set: a small one off
+#: an extremum of a factor (where its gradient vanishes), and the quarter and half turns.
+COORDINATE_MOVES = (0.1, -0.1, np.pi / 2, -np.pi / 2, np.pi)
+
+#: The most rows (configurations times starts) one batch of :func:`descend_all` holds (a
+#: memory bound: each row carries a few (m, n) arrays).
+_BATCH_ROWS = 50_000
+
+
+def coordinate_starts(compiled: CompiledSet, q: np.ndarray) -> np.ndarray:
+    """The starts (S, N, n) of the rows ``q`` (N, n): ``q`` moved along each joint of the
+    set (:attr:`~dhkin.singularities.compiled.CompiledSet.present`) by each of
+    :data:`COORDINATE_MOVES`; ``S = 5 k`` for ``k`` joints."""
+    starts = []
+    for k in compiled.present:
+        for move in COORDINATE_MOVES:
+            start = q.copy()
+            start[:, k] += move
+            starts.append(start)
+    return np.stack(starts)
+
+
+def descend_all(compiled: CompiledSet, q: np.ndarray, starts: np.ndarray,
+                best_distance: np.ndarray, best_point: np.ndarray) -> None:
+    """Refine every start of ``starts`` (S, N, n) for the rows ``q`` (N, n) in batches
+    (projection, then Newton's method for one factor or more projection for several) and
+    keep, per row, the nearest zero found (in place)."""
+    count, rows, n = starts.shape
+    every_q = np.broadcast_to(q, starts.shape).reshape(-1, n)
+    flat = starts.reshape(-1, n)
+    distance = np.full(count * rows, np.inf)
+    point = np.full(flat.shape, np.nan)
+    for begin in range(0, len(flat), _BATCH_ROWS):
+        part = slice(begin, begin + _BATCH_ROWS)
+        sub_q = np.ascontiguousarray(every_q[part])
+        refined = project(compiled, sub_q, flat[part], iterations=60)
+        refined = (newton(compiled, sub_q, refined) if len(compiled.set.expressions) == 1
+                   else project(compiled, sub_q, refined))
+        sub_distance, sub_point = distance[part], point[part]
+        _keep(compiled, sub_q, refined, sub_distance, sub_point)
+        distance[part], point[part] = sub_distance, sub_point
+    distance, point = distance.reshape(count, rows), point.reshape(count, rows, n)
+    best = np.argmin(distance, axis=0)
+    found = distance[best, np.arange(rows)]
+    better = found < best_distance
+    best_distance[better] = found[better]
+    best_point[better] = point[best, np.arange(rows)][better]
+
+
 def nearest(compiled: CompiledSet, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Distance (N,) in radians and nearest point (N, n) of the set for ``q`` (N, n);
-    ``inf`` and NaN where no start converged (a factor without real zeros)."""
+    ``inf`` and NaN where no start converged (a set without real zeros)."""
     if compiled.set.joint is not None:
         return _exact(compiled, q)
     line_start = _line_start(compiled, q)
@@ -206,5 +266,13 @@ def nearest(compiled: CompiledSet, q: np.ndarray) -> tuple[np.ndarray, np.ndarra
         _descend(compiled, sub_q, _every_meeting(compiled, sub_q), sub_distance, sub_point,
                  iterations=60)
         _keep(compiled, sub_q, line_start[failed], sub_distance, sub_point)
+        best_distance[failed], best_point[failed] = sub_distance, sub_point
+    if len(compiled.set.expressions) > 1:  # a condition: several local nearest points
+        descend_all(compiled, q, coordinate_starts(compiled, q), best_distance, best_point)
+    failed = np.flatnonzero(~np.isfinite(best_distance))
+    if failed.size:  # a factor's gradient vanishes at every start so far
+        sub_distance, sub_point = best_distance[failed], best_point[failed]
+        descend_all(compiled, q[failed], coordinate_starts(compiled, q[failed]),
+                    sub_distance, sub_point)
         best_distance[failed], best_point[failed] = sub_distance, sub_point
     return best_distance, best_point

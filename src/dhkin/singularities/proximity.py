@@ -268,9 +268,14 @@ def within_limits(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 def _checks(model: DistanceModel, compiled: CompiledSet, nearest_q: np.ndarray):
     """The largest ``|f|`` (N,) and sigma_min of the task rows of J (N,) at the nearest
-    points (N, n)."""
-    finite = np.nan_to_num(nearest_q)
-    return (np.max(np.abs(compiled.values(finite)), axis=1), model.sigma_min(finite))
+    points (N, n); NaN (JSON null) for a row without a nearest point (NaN), which is not
+    checked at any other point."""
+    found = np.all(np.isfinite(nearest_q), axis=1)
+    residual, sigma = np.full(len(nearest_q), np.nan), np.full(len(nearest_q), np.nan)
+    if found.any():
+        residual[found] = np.max(np.abs(compiled.values(nearest_q[found])), axis=1)
+        sigma[found] = model.sigma_min(nearest_q[found])
+    return residual, sigma
 
 
 def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, lead,
