@@ -277,7 +277,7 @@ def test_results_are_frozen_records_with_json():
         result.sigma_min = None
     data = result.to_json()
     assert list(data) == ["robot", "task", "factors", "sigma_min", "notes"]
-    assert list(data["factors"][0]) == ["expression", "kind", "joint_distance_deg",
+    assert list(data["factors"][0]) == ["expression", "equation", "kind", "joint_distance_deg",
                                         "nearest_deg", "nearest_within_limits", "measure",
                                         "residual", "sigma_min_nearest"]
     json.dumps(data, allow_nan=False)
@@ -388,7 +388,7 @@ def test_distance_is_never_beaten_by_an_independent_search(name, task):
             assert found <= searched + 1e-6, (entry.expression, np.degrees(row))
 
 
-def test_a_set_without_a_nearest_point_reports_no_checks(monkeypatch):
+def test_a_set_without_a_nearest_point_reports_no_checks(monkeypatch, capsys):
     """A set where no point is found (here one without real zeros, cos(theta1) + 2): the
     distance is inf and the checks are NaN (JSON null), never a check at another point."""
     import sympy as sp
@@ -408,3 +408,20 @@ def test_a_set_without_a_nearest_point_reports_no_checks(monkeypatch):
     assert data["sigma_min_nearest"] is None and data["nearest_within_limits"] is False
     (on_path,) = proximity.path_distances(arm, np.radians([[10.0, 20.0]])).factors
     assert on_path.to_json()["residual"] is None
+    assert main(["distance", "planar2r", "--at", "10", "20"]) == 0
+    out = capsys.readouterr().out
+    assert "cos(theta1) + 2 = 0: no point of the set found" in out
+    assert "inf" not in out and "nan" not in out
+
+
+@pytest.mark.parametrize(("arguments", "equation"), [
+    (["planar3r", "--at", "0", "60", "0", "--task", "vx,vy"], "and sin(theta3) = 0: "),
+    (["ur5", "--at", "10", "20", "30", "40", "50", "60", "--task", "orientation"],
+     "sin(theta5) = 0 and sin(theta2 + theta3 + theta4) = 0: 72.1110 deg"),
+    (["planar2r", "--at", "30", "10", "--task", "vx"], "and sin(theta1 + theta2) = 0: "),
+    (["our", "--at", "0", "-60", "30", "10", "20", "0"], "sin(theta5) = 0: 20.0000 deg")])
+def test_cli_prints_each_equation_once(capsys, arguments, equation):
+    """A condition already reads 'f1 = 0 and f2 = 0': no second '= 0' after it."""
+    assert main(["distance", *arguments]) == 0
+    out = capsys.readouterr().out
+    assert equation in out and "= 0 = 0" not in out

@@ -232,8 +232,9 @@ def _distance(robot: Robot, args) -> int:
               "joint weighted equally, limits ignored):")
         _no_singular_set(result)
         for entry in result.factors:
-            print(f"  {entry.kind:<9} {entry.expression} = 0: closest at row "
-                  f"{entry.closest_row}, {entry.closest_deg:.4f} deg")
+            closest = (f"closest at row {entry.closest_row}, {entry.closest_deg:.4f} deg"
+                       if np.isfinite(entry.closest_deg) else _NOT_FOUND)
+            print(f"  {entry.kind:<9} {entry.equation}: {closest}")
         return 0
     q = _angles(robot, args.at)
     result = distance(robot, q, task=args.task)
@@ -245,16 +246,27 @@ def _distance(robot: Robot, args) -> int:
           "equally, limits ignored):")
     _no_singular_set(result)
     for entry in result.factors:
-        measure = entry.measure
-        extra = (f"; {measure.name} = {float(measure.value):.6g} {measure.unit}"
-                 if measure else "")
-        limits = "" if entry.nearest_within_limits else " (outside the joint limits)"
-        print(f"  {entry.kind:<9} {entry.expression} = 0: "
-              f"{float(entry.joint_distance_deg):.4f} deg, nearest at "
-              f"{np.round(entry.nearest_deg, 4).tolist()}{limits}{extra}")
+        print(f"  {entry.kind:<9} {entry.equation}: {_distance_text(entry)}")
     rows = "" if args.task is None else ", task rows"
     print(f"sigma_min(J{rows}) = {float(result.sigma_min):.6g}")
     return 0
+
+
+#: What ``distance`` prints for a set where no start of the nearest-point solver converged.
+_NOT_FOUND = "no point of the set found (no start of the solver converged)"
+
+
+def _distance_text(entry) -> str:
+    """The distance, nearest point and measure of one :class:`FactorDistance` at one
+    configuration, as ``distance --at`` prints them."""
+    if not np.isfinite(entry.joint_distance_deg):
+        return _NOT_FOUND
+    measure = entry.measure
+    extra = (f"; {measure.name} = {float(measure.value):.6g} {measure.unit}"
+             if measure else "")
+    limits = "" if entry.nearest_within_limits else " (outside the joint limits)"
+    return (f"{float(entry.joint_distance_deg):.4f} deg, nearest at "
+            f"{np.round(entry.nearest_deg, 4).tolist()}{limits}{extra}")
 
 
 def _no_singular_set(result) -> None:

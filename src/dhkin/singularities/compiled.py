@@ -43,6 +43,12 @@ class SingularSet:
     joint: int | None = None
     roots: tuple[float, ...] = ()
 
+    @property
+    def equation(self) -> str:
+        """The set as an equation: ``label = 0`` for one factor, the label itself for a
+        condition (it already reads ``f1 = 0 and f2 = 0``)."""
+        return self.label if len(self.expressions) > 1 else f"{self.label} = 0"
+
 
 def _one_variable(robot: Robot, expressions, variables) -> tuple[int | None, tuple]:
     """The joint (0-based) and its exact roots on the whole circle (radians) when the set is

@@ -102,8 +102,9 @@ class Measure:
 class FactorDistance:
     """The distance from configurations ``q`` (..., n) to one singular set.
 
-    ``expression`` the factor (or condition) as ``dhkin singularities`` prints it, ``kind``
-    its class; ``joint_distance_deg`` (...), degrees; ``nearest_deg`` (..., n) the nearest
+    ``expression`` the factor (or condition) as ``dhkin singularities`` prints it,
+    ``equation`` the set as an equation (``expression = 0``, or the condition itself),
+    ``kind`` its class; ``joint_distance_deg`` (...), degrees; ``nearest_deg`` (..., n) the nearest
     singular configuration, degrees in [-180, 180); ``nearest_within_limits`` (...) bool;
     ``measure`` the class measure or None; with the check, ``residual`` (...) the largest
     ``|f|`` at the nearest point and ``sigma_min_nearest`` (...) sigma_min of J there (else
@@ -111,6 +112,7 @@ class FactorDistance:
     """
 
     expression: str
+    equation: str
     kind: str
     joint_distance_deg: np.ndarray
     nearest_deg: np.ndarray
@@ -121,7 +123,7 @@ class FactorDistance:
 
     def to_json(self) -> dict:
         """The fields as JSON values, in this order (the checks only when made)."""
-        data = {"expression": self.expression, "kind": self.kind,
+        data = {"expression": self.expression, "equation": self.equation, "kind": self.kind,
                 "joint_distance_deg": _json(self.joint_distance_deg),
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
@@ -172,6 +174,7 @@ class PathFactorDistance:
     and ``sigma_min_nearest`` (see :class:`FactorDistance`)."""
 
     expression: str
+    equation: str
     kind: str
     nearest_deg: np.ndarray
     nearest_within_limits: np.ndarray
@@ -184,7 +187,7 @@ class PathFactorDistance:
 
     def to_json(self) -> dict:
         """The fields as JSON values; ``closest`` as ``{"row", "joint_distance_deg"}``."""
-        return {"expression": self.expression, "kind": self.kind,
+        return {"expression": self.expression, "equation": self.equation, "kind": self.kind,
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
                 "measure": None if self.measure is None else self.measure.to_json(),
@@ -290,7 +293,7 @@ def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, l
     residual = sigma = None
     if check:
         residual, sigma = (x.reshape(lead) for x in _checks(model, compiled, nearest_q))
-    return FactorDistance(compiled.set.label, compiled.set.kind,
+    return FactorDistance(compiled.set.label, compiled.set.equation, compiled.set.kind,
                           np.degrees(gap).reshape(lead),
                           np.degrees(wrap_to_pi(nearest_q)).reshape(lead + (robot.n,)),
                           within_limits(robot, nearest_q).reshape(lead), measure,
@@ -347,8 +350,8 @@ def path_distances(robot: Robot, path,
         row = int(np.argmin(profile))
         residual, sigma = _checks(model, compiled, nearest(compiled, path[row][None])[1])
         entries.append(PathFactorDistance(
-            entry.expression, entry.kind, entry.nearest_deg, entry.nearest_within_limits,
-            entry.measure, profile, row, float(profile[row]), float(residual[0]),
-            float(sigma[0])))
+            entry.expression, entry.equation, entry.kind, entry.nearest_deg,
+            entry.nearest_within_limits, entry.measure, profile, row, float(profile[row]),
+            float(residual[0]), float(sigma[0])))
     return PathDistanceResult(robot.name, len(path), tuple(entries), result.sigma_min,
                               result.task, result.notes)
