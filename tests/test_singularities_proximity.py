@@ -279,7 +279,7 @@ def test_results_are_frozen_records_with_json():
     assert list(data) == ["robot", "task", "factors", "sigma_min", "notes"]
     assert list(data["factors"][0]) == ["expression", "equation", "kind", "joint_distance_deg",
                                         "nearest_deg", "nearest_within_limits", "measure",
-                                        "residual", "sigma_min_nearest"]
+                                        "measure_note", "residual", "sigma_min_nearest"]
     json.dumps(data, allow_nan=False)
     path = path_distances(OUR, np.radians([[0, -60, 30, 10, 20, 0], [0, 0, 0, 0, 0, 0]]))
     assert list(path.to_json()) == ["robot", "rows", "task", "factors", "sigma_min", "notes"]
@@ -425,3 +425,39 @@ def test_cli_prints_each_equation_once(capsys, arguments, equation):
     assert main(["distance", *arguments]) == 0
     out = capsys.readouterr().out
     assert equation in out and "= 0 = 0" not in out
+
+
+# ----- the measure of a task's set is that of the point the task rows move (review item 4) --
+
+def planar3r_tip_reach(q):
+    """|a1 + a2 e^(i theta2) + a3 e^(i (theta2 + theta3))|: the tip's distance from axis 1."""
+    return np.abs(0.5 + 0.4 * np.exp(1j * q[..., 1]) + 0.2 * np.exp(1j * (q[..., 1] + q[..., 2])))
+
+
+@pytest.mark.parametrize(("q_deg", "expected"), [([0, 0, 60], 0.0851108), ([0, 60, 0], 0.146061)])
+def test_planar3r_position_task_measures_the_tip(q_deg, expected):
+    """The rows vx, vy move the tip: they lose rank where the tip is at full stretch or fold
+    (theta2, theta3 both 0 or 180 deg). The wrist point (frame 2) read 0 m at (0, 0, 60),
+    60 degrees and sigma_min 0.166 away from that set."""
+    arm = load_robot("planar3r")
+    q = np.radians(q_deg)
+    (entry,) = distance(arm, q, task="vx,vy").factors
+    assert entry.measure.name == "flange_from_stretch_or_fold" and entry.measure.unit == "m"
+    assert float(entry.measure.value) == pytest.approx(expected, abs=1e-6)
+    nearest = np.radians(entry.nearest_deg)
+    assert float(entry.measure.value) == pytest.approx(
+        abs(planar3r_tip_reach(q) - planar3r_tip_reach(nearest)), abs=1e-12)
+    assert float(planar3r_tip_reach(nearest)) == pytest.approx(1.1)
+    # the default task (vx, vy, wz) keeps the wrist point's measure
+    (default,) = distance(arm, q).factors
+    assert default.measure.name == "wrist_point_from_stretch_or_fold"
+
+
+def test_no_measure_says_why():
+    ur5 = load_robot("ur5")
+    (entry,) = distance(ur5, np.radians([10, 20, 30, 40, 50, 60]), task="orientation").factors
+    assert entry.measure is None
+    assert entry.measure_note == ("no class measure: the condition joins the classes "
+                                  "shoulder, wrist")
+    assert entry.to_json()["measure_note"] == entry.measure_note
+    assert distance(OUR, np.zeros(6)).factors[0].measure_note is None

@@ -262,8 +262,8 @@ def _distance_text(entry) -> str:
     if not np.isfinite(entry.joint_distance_deg):
         return _NOT_FOUND
     measure = entry.measure
-    extra = (f"; {measure.name} = {float(measure.value):.6g} {measure.unit}"
-             if measure else "")
+    extra = (f"; {measure.name} = {float(measure.value):.6g} {measure.unit}" if measure
+             else f"; {entry.measure_note}" if entry.measure_note else "")
     limits = "" if entry.nearest_within_limits else " (outside the joint limits)"
     return (f"{float(entry.joint_distance_deg):.4f} deg, nearest at "
             f"{np.round(entry.nearest_deg, 4).tolist()}{limits}{extra}")

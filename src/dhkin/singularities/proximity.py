@@ -47,10 +47,10 @@ from ..model.cache import per_table
 from ..robot import Robot
 from ..spatial import wrap_to_pi
 from ..tolerances import ANGLE
-from .analysis import analyse
+from .analysis import analyse, default_task
 from .compiled import CompiledSet, compile_set, singular_sets
 from .exact import TASK_ROWS, task_rows
-from .measure import MeasurePlan, evaluate_measure, plan_measure
+from .measure import MeasurePlan, evaluate_measure, no_measure_note, plan_measure
 from .nearest import nearest
 
 __all__ = ["Measure", "FactorDistance", "DistanceResult", "PathFactorDistance",
@@ -106,7 +106,8 @@ class FactorDistance:
     ``equation`` the set as an equation (``expression = 0``, or the condition itself),
     ``kind`` its class; ``joint_distance_deg`` (...), degrees; ``nearest_deg`` (..., n) the nearest
     singular configuration, degrees in [-180, 180); ``nearest_within_limits`` (...) bool;
-    ``measure`` the class measure or None; with the check, ``residual`` (...) the largest
+    ``measure`` the class measure or None, and then ``measure_note`` why (else None); with
+    the check, ``residual`` (...) the largest
     ``|f|`` at the nearest point and ``sigma_min_nearest`` (...) sigma_min of J there (else
     None).
     """
@@ -120,6 +121,7 @@ class FactorDistance:
     measure: Measure | None
     residual: np.ndarray | None = None
     sigma_min_nearest: np.ndarray | None = None
+    measure_note: str | None = None
 
     def to_json(self) -> dict:
         """The fields as JSON values, in this order (the checks only when made)."""
@@ -127,7 +129,8 @@ class FactorDistance:
                 "joint_distance_deg": _json(self.joint_distance_deg),
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
-                "measure": None if self.measure is None else self.measure.to_json()}
+                "measure": None if self.measure is None else self.measure.to_json(),
+                "measure_note": self.measure_note}
         if self.residual is not None:
             data["residual"] = _json(self.residual)
             data["sigma_min_nearest"] = _json(self.sigma_min_nearest)
@@ -170,8 +173,8 @@ class PathFactorDistance:
     """The distance along a path (N rows) to one singular set: ``profile_deg`` (N,)
     degrees, the row of closest approach (``closest_row``, from 0, at
     ``closest_deg`` degrees), ``nearest_deg`` (N, n), ``nearest_within_limits`` (N,),
-    ``measure`` (values (N,)) or None, and the checks at the closest row only: ``residual``
-    and ``sigma_min_nearest`` (see :class:`FactorDistance`)."""
+    ``measure`` (values (N,)) or None and ``measure_note``, and the checks at the closest
+    row only: ``residual`` and ``sigma_min_nearest`` (see :class:`FactorDistance`)."""
 
     expression: str
     equation: str
@@ -184,6 +187,7 @@ class PathFactorDistance:
     closest_deg: float
     residual: float
     sigma_min_nearest: float
+    measure_note: str | None = None
 
     def to_json(self) -> dict:
         """The fields as JSON values; ``closest`` as ``{"row", "joint_distance_deg"}``."""
@@ -191,6 +195,7 @@ class PathFactorDistance:
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
                 "measure": None if self.measure is None else self.measure.to_json(),
+                "measure_note": self.measure_note,
                 "profile_deg": _json(self.profile_deg),
                 "closest": {"row": self.closest_row,
                             "joint_distance_deg": _json(self.closest_deg)},
@@ -222,13 +227,14 @@ class PathDistanceResult(_ByKind):
 @dataclass(frozen=True)
 class DistanceModel:
     """The singular sets of one arm, compiled (``sets``), with the measure plan of each
-    (``plans``, None for a set without a measure), and the ``analysis`` they come from
-    (its task rows, 0..5: ``rows``)."""
+    (``plans``, None for a set without a measure, and then ``notes_of_plans`` why), and the
+    ``analysis`` they come from (its task rows, 0..5: ``rows``)."""
 
     robot: Robot
     analysis: object
     sets: tuple[CompiledSet, ...]
     plans: tuple[MeasurePlan | None, ...]
+    notes_of_plans: tuple[str | None, ...] = ()
 
     @property
     def rows(self) -> list[int]:
@@ -257,7 +263,12 @@ def distance_model(robot: Robot, rows: tuple[int, ...] | None = None) -> Distanc
                          "degrees covers arms with revolute joints only")
     analysis = analyse(robot, task=None if rows is None else [TASK_ROWS[r] for r in rows])
     sets = tuple(compile_set(robot, s) for s in singular_sets(robot, analysis))
-    return DistanceModel(robot, analysis, sets, tuple(plan_measure(robot, c) for c in sets))
+    task = tuple(TASK_ROWS.index(name) for name in analysis.task)
+    angular = tuple(r for r in default_task(robot) if r >= 3)
+    plans = tuple(plan_measure(robot, c, task, angular, analysis.point) for c in sets)
+    notes = tuple(None if plan is not None else no_measure_note(robot, c, task, angular)
+                  for c, plan in zip(sets, plans, strict=True))
+    return DistanceModel(robot, analysis, sets, plans, notes)
 
 
 def within_limits(robot: Robot, q: np.ndarray) -> np.ndarray:
@@ -297,7 +308,7 @@ def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, l
                           np.degrees(gap).reshape(lead),
                           np.degrees(wrap_to_pi(nearest_q)).reshape(lead + (robot.n,)),
                           within_limits(robot, nearest_q).reshape(lead), measure,
-                          residual, sigma)
+                          residual, sigma, model.notes_of_plans[index])
 
 
 def distance(robot: Robot, q, check: bool = True,
@@ -352,6 +363,6 @@ def path_distances(robot: Robot, path,
         entries.append(PathFactorDistance(
             entry.expression, entry.equation, entry.kind, entry.nearest_deg,
             entry.nearest_within_limits, entry.measure, profile, row, float(profile[row]),
-            float(residual[0]), float(sigma[0])))
+            float(residual[0]), float(sigma[0]), entry.measure_note))
     return PathDistanceResult(robot.name, len(path), tuple(entries), result.sigma_min,
                               result.task, result.notes)
