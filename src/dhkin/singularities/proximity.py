@@ -53,9 +53,51 @@ from .exact import TASK_ROWS, task_rows
 from .measure import MeasurePlan, evaluate_measure, no_measure_note, plan_measure
 from .nearest import nearest
 
-__all__ = ["Measure", "FactorDistance", "DistanceResult", "PathFactorDistance",
+__all__ = ["JSON_KEYS", "Measure", "FactorDistance", "DistanceResult", "PathFactorDistance",
            "PathDistanceResult", "DistanceModel", "distance_model", "distance",
            "path_distances"]
+
+#: What each key of the JSON of ``dhkin distance ROBOT --at ... --json`` and ``--path FILE
+#: --json`` means (``a.b``: key ``b`` of the object under ``a``; ``a[]``: each entry of the
+#: list ``a``), in order; the book's command-line page shows this table. A value of one
+#: configuration is a number; along a path, a list with one entry per row.
+JSON_KEYS = {
+    "robot, task": "the arm's name and the task rows of J (of vx, vy, vz, wx, wy, wz)",
+    "rows": "--path only: the number of configurations (rows of the path file)",
+    "factors[]": "one entry per singular set: a non-constant factor of det J, or a "
+                 "condition (several factors vanishing together) of a task that is not "
+                 "square, in the order of dhkin singularities",
+    "factors[].expression, equation": "the factor or condition as dhkin singularities prints "
+                                      "it; the set as an equation ('expression = 0', or the "
+                                      "condition itself)",
+    "factors[].kind": "its class (shoulder, elbow, wrist, other; a condition's classes "
+                      "joined by +)",
+    "factors[].joint_distance_deg": "--at only: the distance to the nearest point of the "
+                                    "set, degrees: the Euclidean norm of the wrapped joint "
+                                    "differences, every joint weighted equally, limits "
+                                    "ignored; null where no point of the set was found",
+    "factors[].nearest_deg": "the nearest singular configuration, degrees in [-180, 180), "
+                             "one per joint (null entries where none was found)",
+    "factors[].nearest_within_limits": "whether that configuration is within the joint "
+                                       "limits (false where none was found)",
+    "factors[].measure": "the class measure, or null: name, value and unit (m for a reach "
+                         "measure, the point's distance in metres; deg for the wrist axes' "
+                         "angle), 0 on the singularity",
+    "factors[].measure_note": "null, or when measure is null, why there is none",
+    "factors[].residual": "the largest |f| of the set's factors at the nearest point "
+                          "(dimensionless, the factors' own scale; --path: at the closest "
+                          "row); null where no point was found",
+    "factors[].sigma_min_nearest": "the smallest singular value of the task rows of J at "
+                                   "the nearest point (the units of J: m/rad for the v "
+                                   "rows, 1 for the omega rows; --path: at the closest "
+                                   "row); null where no point was found",
+    "factors[].profile_deg": "--path only: joint_distance_deg of each row, degrees",
+    "factors[].closest": "--path only: row (from 0) and joint_distance_deg (degrees) of "
+                         "the closest approach",
+    "sigma_min": "the smallest singular value of the task rows of J at the given "
+                 "configuration(s) (the units of J, as sigma_min_nearest)",
+    "notes": "when the task has no singular set, the analysis' reasons (else empty)",
+}
 
 
 def _configurations(robot: Robot, q, argument: str) -> np.ndarray:
