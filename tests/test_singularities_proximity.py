@@ -15,6 +15,7 @@ from dhkin import load_robot
 from dhkin.cli import main
 from dhkin.measures import smallest_singular_value
 from dhkin.model.paths import PathFileError, read_path
+from dhkin.singularities.exact import task_rows
 from dhkin.singularities.geometry import shoulder_point_of, wrist_point
 from dhkin.singularities.proximity import distance, distance_model, path_distances
 
@@ -276,9 +277,9 @@ def test_results_are_frozen_records_with_json():
         result.sigma_min = None
     data = result.to_json()
     assert list(data) == ["robot", "task", "factors", "sigma_min", "notes"]
-    assert list(data["factors"][0]) == ["expression", "kind", "joint_distance_deg",
+    assert list(data["factors"][0]) == ["expression", "equation", "kind", "joint_distance_deg",
                                         "nearest_deg", "nearest_within_limits", "measure",
-                                        "residual", "sigma_min_nearest"]
+                                        "measure_note", "residual", "sigma_min_nearest"]
     json.dumps(data, allow_nan=False)
     path = path_distances(OUR, np.radians([[0, -60, 30, 10, 20, 0], [0, 0, 0, 0, 0, 0]]))
     assert list(path.to_json()) == ["robot", "rows", "task", "factors", "sigma_min", "notes"]
@@ -293,3 +294,214 @@ def test_distance_model_is_cached_per_table():
     assert distance_model(load_robot("our")) is distance_model(arm)
     renamed = dataclasses.replace(arm, name="OUR, renamed")
     assert distance_model(renamed) is not distance_model(arm)
+
+
+# ----- the nearest point where a factor's gradient vanishes (review item 3) ----------------
+
+def _wrap_rad(x):
+    return (x + np.pi) % (2 * np.pi) - np.pi
+
+
+def _onto_set(compiled, x, iterations=60, h=1e-6):
+    """Gauss-Newton onto the zero set (least-norm steps, finite-difference gradients)."""
+    n = x.shape[1]
+    for _ in range(iterations):
+        f = compiled.values(x)
+        g = np.stack([(compiled.values(x + h * e) - compiled.values(x - h * e)) / (2 * h)
+                      for e in np.eye(n)], axis=-1)
+        step = np.einsum("sij,sj->si", np.linalg.pinv(g, rcond=1e-10), f)
+        size = np.linalg.norm(step, axis=1, keepdims=True)
+        x = x - step * np.minimum(1.0, 0.5 / np.maximum(size, 1e-300))
+    return x, g
+
+
+def searched_distance(compiled, q, starts=200, rounds=40, seed=0):
+    """An independent search (rad) of the nearest point of the set to ``q`` (n,): random
+    starts on the torus around ``q``, Gauss-Newton onto the set, then steps along the
+    set's tangent space towards ``q`` with re-projection; the smallest wrapped distance
+    of a point where every factor is below 1e-9."""
+    x = q + np.random.default_rng(seed).uniform(-np.pi, np.pi, (starts, q.size))
+    x, g = _onto_set(compiled, x)
+    for _ in range(rounds):
+        d = _wrap_rad(q - x)
+        normal = np.einsum("sij,sj->si", np.linalg.pinv(np.swapaxes(g, 1, 2), rcond=1e-10), d)
+        x, g = _onto_set(compiled, x + 0.5 * (d - np.einsum("sij,si->sj", g, normal)), 8)
+    gaps = np.linalg.norm(_wrap_rad(x - q), axis=1)
+    gaps[np.max(np.abs(compiled.values(x)), axis=1) >= 1e-9] = np.inf
+    return float(gaps.min())
+
+
+def assert_nearest_is_checked(robot, entry, task=None):
+    """The nearest point is on the set and singular for the task rows."""
+    assert np.isfinite(entry.joint_distance_deg).all()
+    assert np.max(entry.residual) < 1e-9 and np.max(entry.sigma_min_nearest) < 1e-8
+    at = distance(robot, np.radians(entry.nearest_deg), task=task)
+    assert np.max(at.sigma_min) < 1e-8
+
+
+@pytest.mark.parametrize(("q_deg", "expected"), [
+    ([10, 20, 30, 40, 50, 60], np.hypot(50.0, 90.0 / np.sqrt(3))),
+    ([10, 20, 30, 40, 0, 60], 90.0 / np.sqrt(3))])
+def test_ur5_orientation_where_the_sum_is_at_its_extremum(q_deg, expected):
+    """sin(theta2 + theta3 + theta4) = 1: its gradient vanishes at q (the projection had
+    no direction, and the distance was inf). The set sin(theta5) = 0 and theta2 + theta3 +
+    theta4 = k pi is flat: the nearest point is theta5 = 0 and the sum moved to 0 or 180
+    deg, shared equally by the three joints."""
+    ur5 = load_robot("ur5")
+    (entry,) = distance(ur5, np.radians(q_deg), task="orientation").factors
+    assert float(entry.joint_distance_deg) == pytest.approx(expected, abs=1e-7)
+    assert_nearest_is_checked(ur5, entry, "orientation")
+    data = entry.to_json()
+    assert data["residual"] < 1e-9 and data["joint_distance_deg"] is not None
+
+
+def test_wam6_listing_vx_at_zero():
+    """cos(theta1) = 1 at zero: a maximum of one factor of the condition."""
+    wam = load_robot("wam6_listing")
+    (entry,) = distance(wam, np.zeros(6), task="vx").factors
+    assert_nearest_is_checked(wam, entry, "vx")
+    compiled = distance_model(wam, (0,)).sets[0]
+    assert float(entry.joint_distance_deg) <= np.degrees(
+        searched_distance(compiled, np.zeros(6))) + 1e-6
+
+
+SHIPPED = ["our", "planar3r", "puma560", "ur5", "wam6", "wam6_listing", "wam7"]
+
+
+@pytest.mark.parametrize(("name", "task"), [(name, None) for name in SHIPPED] + [
+    ("ur5", "orientation"), ("wam6_listing", "vx"), ("planar3r", "vx,vy"),
+    ("planar2r", "vx")])
+def test_distance_is_never_beaten_by_an_independent_search(name, task):
+    """At zero and at random configurations: finite, and never more than 1e-6 deg above
+    the nearest point an independent search finds."""
+    robot = load_robot(name)
+    q = np.random.default_rng(8).uniform(-np.pi, np.pi, (4, robot.n))
+    q[0] = 0.0
+    result = distance(robot, q, task=task)
+    model = distance_model(robot, None if task is None else task_rows(task))
+    assert result.factors
+    for compiled, entry in zip(model.sets, result.factors, strict=True):
+        assert np.all(np.isfinite(entry.joint_distance_deg)), entry.expression
+        assert np.max(entry.residual) < 1e-9
+        for row, found in zip(q, entry.joint_distance_deg, strict=True):
+            searched = np.degrees(searched_distance(compiled, row))
+            assert found <= searched + 1e-6, (entry.expression, np.degrees(row))
+
+
+def test_a_set_without_a_nearest_point_reports_no_checks(monkeypatch, capsys):
+    """A set where no point is found (here one without real zeros, cos(theta1) + 2): the
+    distance is inf and the checks are NaN (JSON null), never a check at another point."""
+    import sympy as sp
+
+    from dhkin.singularities import proximity
+    from dhkin.singularities.compiled import SingularSet, compile_set
+
+    arm = load_robot("planar2r")
+    model = distance_model(arm, (0, 1))
+    empty = compile_set(arm, SingularSet((sp.cos(arm.symbols[0]) + 2,), "cos(theta1) + 2",
+                                         "other"))
+    fake = dataclasses.replace(model, sets=(empty,), plans=(None,))
+    monkeypatch.setattr(proximity, "distance_model", lambda robot, rows=None: fake)
+    (entry,) = proximity.distance(arm, np.radians([10.0, 20.0])).factors
+    data = entry.to_json()
+    assert data["joint_distance_deg"] is None and data["residual"] is None
+    assert data["sigma_min_nearest"] is None and data["nearest_within_limits"] is False
+    (on_path,) = proximity.path_distances(arm, np.radians([[10.0, 20.0]])).factors
+    assert on_path.to_json()["residual"] is None
+    assert main(["distance", "planar2r", "--at", "10", "20"]) == 0
+    out = capsys.readouterr().out
+    assert "cos(theta1) + 2 = 0: no point of the set found" in out
+    assert "inf" not in out and "nan" not in out
+
+
+@pytest.mark.parametrize(("arguments", "equation"), [
+    (["planar3r", "--at", "0", "60", "0", "--task", "vx,vy"], "and sin(theta3) = 0: "),
+    (["ur5", "--at", "10", "20", "30", "40", "50", "60", "--task", "orientation"],
+     "sin(theta5) = 0 and sin(theta2 + theta3 + theta4) = 0: 72.1110 deg"),
+    (["planar2r", "--at", "30", "10", "--task", "vx"], "and sin(theta1 + theta2) = 0: "),
+    (["our", "--at", "0", "-60", "30", "10", "20", "0"], "sin(theta5) = 0: 20.0000 deg")])
+def test_cli_prints_each_equation_once(capsys, arguments, equation):
+    """A condition already reads 'f1 = 0 and f2 = 0': no second '= 0' after it."""
+    assert main(["distance", *arguments]) == 0
+    out = capsys.readouterr().out
+    assert equation in out and "= 0 = 0" not in out
+
+
+# ----- the measure of a task's set is that of the point the task rows move (review item 4) --
+
+def planar3r_tip_reach(q):
+    """|a1 + a2 e^(i theta2) + a3 e^(i (theta2 + theta3))|: the tip's distance from axis 1."""
+    return np.abs(0.5 + 0.4 * np.exp(1j * q[..., 1]) + 0.2 * np.exp(1j * (q[..., 1] + q[..., 2])))
+
+
+@pytest.mark.parametrize(("q_deg", "expected"), [([0, 0, 60], 0.0851108), ([0, 60, 0], 0.146061)])
+def test_planar3r_position_task_measures_the_tip(q_deg, expected):
+    """The rows vx, vy move the tip: they lose rank where the tip is at full stretch or fold
+    (theta2, theta3 both 0 or 180 deg). The wrist point (frame 2) read 0 m at (0, 0, 60),
+    60 degrees and sigma_min 0.166 away from that set."""
+    arm = load_robot("planar3r")
+    q = np.radians(q_deg)
+    (entry,) = distance(arm, q, task="vx,vy").factors
+    assert entry.measure.name == "flange_from_stretch_or_fold" and entry.measure.unit == "m"
+    assert float(entry.measure.value) == pytest.approx(expected, abs=1e-6)
+    nearest = np.radians(entry.nearest_deg)
+    assert float(entry.measure.value) == pytest.approx(
+        abs(planar3r_tip_reach(q) - planar3r_tip_reach(nearest)), abs=1e-12)
+    assert float(planar3r_tip_reach(nearest)) == pytest.approx(1.1)
+    # the default task (vx, vy, wz) keeps the wrist point's measure
+    (default,) = distance(arm, q).factors
+    assert default.measure.name == "wrist_point_from_stretch_or_fold"
+
+
+def test_no_measure_says_why():
+    ur5 = load_robot("ur5")
+    (entry,) = distance(ur5, np.radians([10, 20, 30, 40, 50, 60]), task="orientation").factors
+    assert entry.measure is None
+    assert entry.measure_note == ("no class measure: the condition joins the classes "
+                                  "shoulder, wrist")
+    assert entry.to_json()["measure_note"] == entry.measure_note
+    assert distance(OUR, np.zeros(6)).factors[0].measure_note is None
+
+
+# ----- the JSON keys of distance, described in one table (review item 9) --------------------
+
+def _key_paths(data, prefix=""):
+    """Every key path of a JSON value: ``a``, ``a.b``, ``a[].b``."""
+    found = set()
+    if isinstance(data, dict):
+        for key, value in data.items():
+            found |= {prefix + key} | _key_paths(value, prefix + key + ".")
+    elif isinstance(data, list) and data and isinstance(data[0], dict):
+        found.add(prefix.rstrip(".") + "[]")
+        for entry in data:
+            found |= _key_paths(entry, prefix.rstrip(".") + "[].")
+    return found
+
+
+def test_every_distance_json_key_is_described():
+    from dhkin.singularities.proximity import JSON_KEYS
+
+    names = set()
+    for key in JSON_KEYS:
+        first, *rest = key.split(", ")
+        stem = first.rsplit(".", 1)[0] + "." if "." in first else ""
+        names |= {first} | {stem + r for r in rest}
+    path = np.radians([[0, -60, 30, 10, 20, 0], [0, 0, 0, 0, 0, 0]])
+    datas = [distance(OUR, path[0]).to_json(), path_distances(OUR, path).to_json(),
+             distance(load_robot("ur5"), path[0], task="orientation").to_json()]
+    for found in set().union(*(_key_paths(d) for d in datas)):
+        parts = found.split(".")
+        prefixes = {".".join(parts[:k]) for k in range(1, len(parts) + 1)}
+        assert found + "[]" in names or prefixes & names, found
+    assert {"factors[].measure_note", "factors[].equation", "rows"} <= names
+    import importlib
+    import sys
+    from pathlib import Path
+
+    from dhkin.cli import EXAMPLES, build_parser
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+    reference = importlib.import_module("dhkin_reference")
+    text = reference.cli_rst(build_parser(), EXAMPLES, run=lambda example: "(output)")
+    section = text.split("\ndhkin distance\n")[1].split("\ndhkin ")[0]
+    assert all(f"``{key}``" in section for key in JSON_KEYS)
+    assert "m/rad" in section and "degrees" in section

@@ -47,15 +47,57 @@ from ..model.cache import per_table
 from ..robot import Robot
 from ..spatial import wrap_to_pi
 from ..tolerances import ANGLE
-from .analysis import analyse
+from .analysis import analyse, default_task
 from .compiled import CompiledSet, compile_set, singular_sets
 from .exact import TASK_ROWS, task_rows
-from .measure import MeasurePlan, evaluate_measure, plan_measure
+from .measure import MeasurePlan, evaluate_measure, no_measure_note, plan_measure
 from .nearest import nearest
 
-__all__ = ["Measure", "FactorDistance", "DistanceResult", "PathFactorDistance",
+__all__ = ["JSON_KEYS", "Measure", "FactorDistance", "DistanceResult", "PathFactorDistance",
            "PathDistanceResult", "DistanceModel", "distance_model", "distance",
            "path_distances"]
+
+#: What each key of the JSON of ``dhkin distance ROBOT --at ... --json`` and ``--path FILE
+#: --json`` means (``a.b``: key ``b`` of the object under ``a``; ``a[]``: each entry of the
+#: list ``a``), in order; the book's command-line page shows this table. A value of one
+#: configuration is a number; along a path, a list with one entry per row.
+JSON_KEYS = {
+    "robot, task": "the arm's name and the task rows of J (of vx, vy, vz, wx, wy, wz)",
+    "rows": "--path only: the number of configurations (rows of the path file)",
+    "factors[]": "one entry per singular set: a non-constant factor of det J, or a "
+                 "condition (several factors vanishing together) of a task that is not "
+                 "square, in the order of dhkin singularities",
+    "factors[].expression, equation": "the factor or condition as dhkin singularities prints "
+                                      "it; the set as an equation ('expression = 0', or the "
+                                      "condition itself)",
+    "factors[].kind": "its class (shoulder, elbow, wrist, other; a condition's classes "
+                      "joined by +)",
+    "factors[].joint_distance_deg": "--at only: the distance to the nearest point of the "
+                                    "set, degrees: the Euclidean norm of the wrapped joint "
+                                    "differences, every joint weighted equally, limits "
+                                    "ignored; null where no point of the set was found",
+    "factors[].nearest_deg": "the nearest singular configuration, degrees in [-180, 180), "
+                             "one per joint (null entries where none was found)",
+    "factors[].nearest_within_limits": "whether that configuration is within the joint "
+                                       "limits (false where none was found)",
+    "factors[].measure": "the class measure, or null: name, value and unit (m for a reach "
+                         "measure, the point's distance in metres; deg for the wrist axes' "
+                         "angle), 0 on the singularity",
+    "factors[].measure_note": "null, or when measure is null, why there is none",
+    "factors[].residual": "the largest |f| of the set's factors at the nearest point "
+                          "(dimensionless, the factors' own scale; --path: at the closest "
+                          "row); null where no point was found",
+    "factors[].sigma_min_nearest": "the smallest singular value of the task rows of J at "
+                                   "the nearest point (the units of J: m/rad for the v "
+                                   "rows, 1 for the omega rows; --path: at the closest "
+                                   "row); null where no point was found",
+    "factors[].profile_deg": "--path only: joint_distance_deg of each row, degrees",
+    "factors[].closest": "--path only: row (from 0) and joint_distance_deg (degrees) of "
+                         "the closest approach",
+    "sigma_min": "the smallest singular value of the task rows of J at the given "
+                 "configuration(s) (the units of J, as sigma_min_nearest)",
+    "notes": "when the task has no singular set, the analysis' reasons (else empty)",
+}
 
 
 def _configurations(robot: Robot, q, argument: str) -> np.ndarray:
@@ -102,15 +144,18 @@ class Measure:
 class FactorDistance:
     """The distance from configurations ``q`` (..., n) to one singular set.
 
-    ``expression`` the factor (or condition) as ``dhkin singularities`` prints it, ``kind``
-    its class; ``joint_distance_deg`` (...), degrees; ``nearest_deg`` (..., n) the nearest
+    ``expression`` the factor (or condition) as ``dhkin singularities`` prints it,
+    ``equation`` the set as an equation (``expression = 0``, or the condition itself),
+    ``kind`` its class; ``joint_distance_deg`` (...), degrees; ``nearest_deg`` (..., n) the nearest
     singular configuration, degrees in [-180, 180); ``nearest_within_limits`` (...) bool;
-    ``measure`` the class measure or None; with the check, ``residual`` (...) the largest
+    ``measure`` the class measure or None, and then ``measure_note`` why (else None); with
+    the check, ``residual`` (...) the largest
     ``|f|`` at the nearest point and ``sigma_min_nearest`` (...) sigma_min of J there (else
     None).
     """
 
     expression: str
+    equation: str
     kind: str
     joint_distance_deg: np.ndarray
     nearest_deg: np.ndarray
@@ -118,14 +163,16 @@ class FactorDistance:
     measure: Measure | None
     residual: np.ndarray | None = None
     sigma_min_nearest: np.ndarray | None = None
+    measure_note: str | None = None
 
     def to_json(self) -> dict:
         """The fields as JSON values, in this order (the checks only when made)."""
-        data = {"expression": self.expression, "kind": self.kind,
+        data = {"expression": self.expression, "equation": self.equation, "kind": self.kind,
                 "joint_distance_deg": _json(self.joint_distance_deg),
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
-                "measure": None if self.measure is None else self.measure.to_json()}
+                "measure": None if self.measure is None else self.measure.to_json(),
+                "measure_note": self.measure_note}
         if self.residual is not None:
             data["residual"] = _json(self.residual)
             data["sigma_min_nearest"] = _json(self.sigma_min_nearest)
@@ -168,10 +215,11 @@ class PathFactorDistance:
     """The distance along a path (N rows) to one singular set: ``profile_deg`` (N,)
     degrees, the row of closest approach (``closest_row``, from 0, at
     ``closest_deg`` degrees), ``nearest_deg`` (N, n), ``nearest_within_limits`` (N,),
-    ``measure`` (values (N,)) or None, and the checks at the closest row only: ``residual``
-    and ``sigma_min_nearest`` (see :class:`FactorDistance`)."""
+    ``measure`` (values (N,)) or None and ``measure_note``, and the checks at the closest
+    row only: ``residual`` and ``sigma_min_nearest`` (see :class:`FactorDistance`)."""
 
     expression: str
+    equation: str
     kind: str
     nearest_deg: np.ndarray
     nearest_within_limits: np.ndarray
@@ -181,13 +229,15 @@ class PathFactorDistance:
     closest_deg: float
     residual: float
     sigma_min_nearest: float
+    measure_note: str | None = None
 
     def to_json(self) -> dict:
         """The fields as JSON values; ``closest`` as ``{"row", "joint_distance_deg"}``."""
-        return {"expression": self.expression, "kind": self.kind,
+        return {"expression": self.expression, "equation": self.equation, "kind": self.kind,
                 "nearest_deg": _json(self.nearest_deg),
                 "nearest_within_limits": _json(self.nearest_within_limits),
                 "measure": None if self.measure is None else self.measure.to_json(),
+                "measure_note": self.measure_note,
                 "profile_deg": _json(self.profile_deg),
                 "closest": {"row": self.closest_row,
                             "joint_distance_deg": _json(self.closest_deg)},
@@ -219,13 +269,14 @@ class PathDistanceResult(_ByKind):
 @dataclass(frozen=True)
 class DistanceModel:
     """The singular sets of one arm, compiled (``sets``), with the measure plan of each
-    (``plans``, None for a set without a measure), and the ``analysis`` they come from
-    (its task rows, 0..5: ``rows``)."""
+    (``plans``, None for a set without a measure, and then ``notes_of_plans`` why), and the
+    ``analysis`` they come from (its task rows, 0..5: ``rows``)."""
 
     robot: Robot
     analysis: object
     sets: tuple[CompiledSet, ...]
     plans: tuple[MeasurePlan | None, ...]
+    notes_of_plans: tuple[str | None, ...] = ()
 
     @property
     def rows(self) -> list[int]:
@@ -254,7 +305,12 @@ def distance_model(robot: Robot, rows: tuple[int, ...] | None = None) -> Distanc
                          "degrees covers arms with revolute joints only")
     analysis = analyse(robot, task=None if rows is None else [TASK_ROWS[r] for r in rows])
     sets = tuple(compile_set(robot, s) for s in singular_sets(robot, analysis))
-    return DistanceModel(robot, analysis, sets, tuple(plan_measure(robot, c) for c in sets))
+    task = tuple(TASK_ROWS.index(name) for name in analysis.task)
+    angular = tuple(r for r in default_task(robot) if r >= 3)
+    plans = tuple(plan_measure(robot, c, task, angular, analysis.point) for c in sets)
+    notes = tuple(None if plan is not None else no_measure_note(robot, c, task, angular)
+                  for c, plan in zip(sets, plans, strict=True))
+    return DistanceModel(robot, analysis, sets, plans, notes)
 
 
 def within_limits(robot: Robot, q: np.ndarray) -> np.ndarray:
@@ -268,9 +324,14 @@ def within_limits(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 def _checks(model: DistanceModel, compiled: CompiledSet, nearest_q: np.ndarray):
     """The largest ``|f|`` (N,) and sigma_min of the task rows of J (N,) at the nearest
-    points (N, n)."""
-    finite = np.nan_to_num(nearest_q)
-    return (np.max(np.abs(compiled.values(finite)), axis=1), model.sigma_min(finite))
+    points (N, n); NaN (JSON null) for a row without a nearest point (NaN), which is not
+    checked at any other point."""
+    found = np.all(np.isfinite(nearest_q), axis=1)
+    residual, sigma = np.full(len(nearest_q), np.nan), np.full(len(nearest_q), np.nan)
+    if found.any():
+        residual[found] = np.max(np.abs(compiled.values(nearest_q[found])), axis=1)
+        sigma[found] = model.sigma_min(nearest_q[found])
+    return residual, sigma
 
 
 def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, lead,
@@ -285,11 +346,11 @@ def _factor_distance(model: DistanceModel, index: int, flat: np.ndarray, axes, l
     residual = sigma = None
     if check:
         residual, sigma = (x.reshape(lead) for x in _checks(model, compiled, nearest_q))
-    return FactorDistance(compiled.set.label, compiled.set.kind,
+    return FactorDistance(compiled.set.label, compiled.set.equation, compiled.set.kind,
                           np.degrees(gap).reshape(lead),
                           np.degrees(wrap_to_pi(nearest_q)).reshape(lead + (robot.n,)),
                           within_limits(robot, nearest_q).reshape(lead), measure,
-                          residual, sigma)
+                          residual, sigma, model.notes_of_plans[index])
 
 
 def distance(robot: Robot, q, check: bool = True,
@@ -342,8 +403,8 @@ def path_distances(robot: Robot, path,
         row = int(np.argmin(profile))
         residual, sigma = _checks(model, compiled, nearest(compiled, path[row][None])[1])
         entries.append(PathFactorDistance(
-            entry.expression, entry.kind, entry.nearest_deg, entry.nearest_within_limits,
-            entry.measure, profile, row, float(profile[row]), float(residual[0]),
-            float(sigma[0])))
+            entry.expression, entry.equation, entry.kind, entry.nearest_deg,
+            entry.nearest_within_limits, entry.measure, profile, row, float(profile[row]),
+            float(residual[0]), float(sigma[0]), entry.measure_note))
     return PathDistanceResult(robot.name, len(path), tuple(entries), result.sigma_min,
                               result.task, result.notes)
