@@ -358,11 +358,12 @@ def test_ur5_orientation_where_the_sum_is_at_its_extremum(q_deg, expected):
 def test_wam6_listing_vx_at_zero():
     """cos(theta1) = 1 at zero: a maximum of one factor of the condition."""
     wam = load_robot("wam6_listing")
-    (entry,) = distance(wam, np.zeros(6), task="vx").factors
-    assert_nearest_is_checked(wam, entry, "vx")
-    compiled = distance_model(wam, (0,)).sets[0]
-    assert float(entry.joint_distance_deg) <= np.degrees(
-        searched_distance(compiled, np.zeros(6))) + 1e-6
+    entries = distance(wam, np.zeros(6), task="vx").factors
+    assert entries
+    for entry, compiled in zip(entries, distance_model(wam, (0,)).sets, strict=True):
+        assert_nearest_is_checked(wam, entry, "vx")
+        assert float(entry.joint_distance_deg) <= np.degrees(
+            searched_distance(compiled, np.zeros(6))) + 1e-6
 
 
 SHIPPED = ["our", "planar3r", "puma560", "ur5", "wam6", "wam6_listing", "wam7"]
