@@ -237,10 +237,13 @@ def test_symbolic_parameters_of_the_issue_commands(name, task):
 
 
 def test_negated_lengths_in_the_json(our_symbolic):
-    """our has d3 = -29/200 in its table: the JSON says so, as the LaTeX text does."""
+    """our has d3 = -29/200 in its table: where d3 is in the result (the position rows),
+    the JSON says so, as the LaTeX text does; det J has no d3 (cancelled), so none there."""
     robot = dhkin.load_robot("our")
-    assert our_symbolic.to_json()["negated"] == ["d3"] == sorted(_negative_lengths(robot))
-    assert "d3 enters as -d3" in dhkin.singularities.symbolic_text(our_symbolic)
+    position = analyse(robot, task="position", parameters="symbolic")
+    assert position.to_json()["negated"] == ["d3"] == sorted(_negative_lengths(robot))
+    assert "d3 enters as -d3" in dhkin.singularities.symbolic_text(position)
+    assert "d3" in our_symbolic.symbolic.cancelled and our_symbolic.to_json()["negated"] == []
 
 
 def test_symbolic_parameters_at_the_wrist_centre():
@@ -252,3 +255,12 @@ def test_symbolic_parameters_at_the_wrist_centre():
     text = dhkin.singularities.symbolic_text(result)
     common = text.split("common factors: ")[1].splitlines()[0]
     assert "d6" not in common and "a2 c2 - a3 c23 + d4 s23" in common
+
+
+def test_cancelled_symbols_are_not_listed_as_negated():
+    """Review finding: ur5 --task orientation listed a2 and a3 as entering negated, though
+    neither is in the result (both cancelled)."""
+    result = analyse(dhkin.load_robot("ur5"), task="orientation", parameters="symbolic")
+    symbolic = result.symbolic
+    assert {"a2", "a3"} <= set(symbolic.cancelled)
+    assert not set(symbolic.negated) & set(symbolic.cancelled)

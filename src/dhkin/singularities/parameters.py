@@ -226,7 +226,7 @@ def _symbolic_minors(analysis, table: Robot, values: dict, rows: tuple[int, ...]
     cancelled = tuple(str(s) for s in values if str(s) not in seen)
     return SymbolicParameters(values, None, sp.Integer(1), tuple(factors), None, minors,
                               cancelled, time.perf_counter() - started, conditions,
-                              minor_constants, _negated(robot, values))
+                              minor_constants, _negated(robot, values, cancelled))
 
 
 def _symbolic_determinant(analysis, table: Robot, values: dict, rows: tuple[int, ...],
@@ -259,13 +259,14 @@ def _symbolic_determinant(analysis, table: Robot, values: dict, rows: tuple[int,
     cancelled = tuple(str(s) for s in values if str(s) not in free)
     return SymbolicParameters(values, determinant, constant, tuple(factors), blocks, None,
                               cancelled, time.perf_counter() - started,
-                              negated=_negated(analysis.robot, values))
+                              negated=_negated(analysis.robot, values, cancelled))
 
 
-def _negated(robot: Robot, values: dict) -> tuple[str, ...]:
-    """The names of the symbols (``a2``, ``d3``) whose table length is negative."""
-    return tuple(str(symbol) for symbol in values
-                 if float(getattr(robot.joints[int(str(symbol)[1:]) - 1], str(symbol)[0])) < 0)
+def _negated(robot: Robot, values: dict, cancelled: tuple[str, ...]) -> tuple[str, ...]:
+    """The names of the symbols (``a2``, ``d3``) whose table length is negative, of those
+    the result has (not ``cancelled``)."""
+    return tuple(str(symbol) for symbol in values if str(symbol) not in cancelled
+                 and float(getattr(robot.joints[int(str(symbol)[1:]) - 1], str(symbol)[0])) < 0)
 
 
 def _in_ring(expression: sp.Expr, variables: TrigVariables) -> sp.Expr:

@@ -121,8 +121,8 @@ JSON_KEYS = {
                               "seconds",
     "parameters, cancelled": "--symbolic-parameters: each DH symbol's value (metres, "
                              "strings) and the symbols absent from the result",
-    "negated": "--symbolic-parameters: the symbols whose table length is negative (the "
-               "symbol is the magnitude; the table's value is minus it)",
+    "negated": "--symbolic-parameters: the symbols of the result whose table length is "
+               "negative (the symbol is the magnitude; the table's value is minus it)",
     "determinant_symbolic, constant_symbolic, blocks_symbolic": "--symbolic-parameters: "
         "the same in DH symbols",
     "factored, factored_latex": "--symbolic-parameters: the factored determinant in the "
