@@ -39,6 +39,7 @@ parts:
           - file: book/reference/dhkin-measures
           - file: book/reference/dhkin-statics
           - file: book/reference/dhkin-singularities
+          - file: book/reference/dhkin-singularities-redundant
           - file: book/reference/dhkin-singularities-proximity
           - file: book/reference/dhkin-zerosets
           - file: book/reference/dhkin-ik

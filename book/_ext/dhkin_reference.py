@@ -49,13 +49,15 @@ logger = logging.getLogger(__name__)
 #: The modules with an API page, in the order of the Reference part.
 PAGES = ("dhkin", "dhkin.model", "dhkin.spatial", "dhkin.kinematics", "dhkin.jacobian",
          "dhkin.robot", "dhkin.measures", "dhkin.statics", "dhkin.singularities",
-         "dhkin.singularities.proximity", "dhkin.zerosets", "dhkin.ik", "dhkin.redundancy",
-         "dhkin.viz", "dhkin.book", "dhkin.tolerances")
+         "dhkin.singularities.redundant", "dhkin.singularities.proximity", "dhkin.zerosets",
+         "dhkin.ik", "dhkin.redundancy", "dhkin.viz", "dhkin.book", "dhkin.tolerances")
 
-#: Modules documented on another page than their package's, with the page: the distance to
-#: the singularities has a page of its own (with the modules it is built from), so that the
-#: page of ``dhkin.singularities`` stays readable (and under the site's 600 KiB per page).
-COMPANIONS = {"dhkin.singularities.proximity": ("dhkin.singularities.compiled",
+#: Modules documented on another page than their package's, with the page: the analysis of
+#: task matrices that are not square and the distance to the singularities have pages of
+#: their own (with the modules they are built from), so that the page of
+#: ``dhkin.singularities`` stays readable (and under the site's 600 KiB per page).
+COMPANIONS = {"dhkin.singularities.redundant": ("dhkin.singularities.covers",),
+              "dhkin.singularities.proximity": ("dhkin.singularities.compiled",
                                                 "dhkin.singularities.nearest",
                                                 "dhkin.singularities.measure")}
 

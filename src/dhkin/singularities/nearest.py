@@ -212,7 +212,7 @@ _BATCH_ROWS = 50_000
 def coordinate_starts(compiled: CompiledSet, q: np.ndarray) -> np.ndarray:
     """The starts (S, N, n) of the rows ``q`` (N, n): ``q`` moved along each joint of the
     set (:attr:`~dhkin.singularities.compiled.CompiledSet.present`) by each of
-    :data:`COORDINATE_MOVES`; ``S = 5 k`` for ``k`` joints."""
+    ``COORDINATE_MOVES``; ``S = 5 k`` for ``k`` joints."""
     starts = []
     for k in compiled.present:
         for move in COORDINATE_MOVES:

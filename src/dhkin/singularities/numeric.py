@@ -86,11 +86,11 @@ def descend(sampler: Sampler, starts, steps: int = 60,
 
     ``sigma_min`` itself is not smooth at its zero (it behaves like a distance, a cone), so
     the descent works on a smooth system instead: with ``M`` the task matrix turned tall
-    (``J^T`` for a wide task, :func:`_short_side`), find ``q`` and a unit ``x`` with
+    (``J^T`` for a wide task), find ``q`` and a unit ``x`` with
     ``M(q) x = 0``; the residual ``[M(q) x; (x.x - 1)/2]`` is smooth in ``(q, x)`` and its
     norm squared is at least ``sigma_min^2`` (equal at the best ``x``). ``x`` starts as the
     singular vector of the smallest singular value; the derivative of ``M`` by central
-    differences (step :data:`DESCENT_STEP`). ``check()`` (optional) is called before each
+    differences (step ``DESCENT_STEP``). ``check()`` (optional) is called before each
     step; it may raise to stop."""
     robot, rows = sampler.robot, list(sampler.rows)
     q = np.array(starts, dtype=float).reshape(-1, robot.n)

@@ -462,9 +462,10 @@ def _solved_cover(solvers, sampler: Sampler, starts: int = 3) -> np.ndarray | No
 def rank_verdict(problem: RedundantProblem, factored: FactoredMinors, solvers: dict,
                  variables: TrigVariables, witnessed, generic_pairs,
                  check=None) -> RankVerdict:
-    """Every minimal cover either shown empty (:func:`~dhkin.singularities.covers.
-    empty_reason`), or witnessed (``witnessed``: the factor sets known to have a common
-    zero, or to lie in a singular set), or solved (:data:`SOLVED_COVERS` at most; each
+    """Every minimal cover either shown empty
+    (:func:`~dhkin.singularities.covers.empty_reason`), or witnessed (``witnessed``: the
+    factor sets known to have a common zero, or to lie in a singular set), or solved
+    (``SOLVED_COVERS`` at most; each
     found gives a condition), or left undecided."""
     robot = problem.robot
     covers, listed = minimal_covers(factored.holders, factored.alive)

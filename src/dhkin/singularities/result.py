@@ -471,10 +471,10 @@ class SingularityAnalysis:
     ``seconds`` is the whole analysis, ``seconds_exact`` its exact part. ``minors``,
     ``conditions``, ``survival`` and ``search`` are set when the task matrix is not square
     (more joints than task rows, or fewer); then ``complete`` says whether the singular sets
-listed are all there are (every minimal cover of the minors decided, see
-:mod:`dhkin.singularities.covers`), and ``alone`` holds the factors that are singular on
-their own (on all or part of their zero set, checked numerically) without dividing every
-minor. ``task`` names the analysed rows of J (in
+    listed are all there are (every minimal cover of the minors decided, see
+    :mod:`dhkin.singularities.covers`), and ``alone`` holds the factors that are singular on
+    their own (on all or part of their zero set, checked numerically) without dividing every
+    minor. ``task`` names the analysed rows of J (in
     ``vx, vy, vz, wx, wy, wz`` order); ``determinant`` is the determinant of those rows
     when there are as many as joints, else None.
     """
