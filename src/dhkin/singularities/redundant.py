@@ -272,7 +272,7 @@ def _zero_minor_notes(problem: RedundantProblem, factored: FactoredMinors) -> li
         with_it = [k for k in zero if j in problem.index_sets[k][1]]
         notes.append(f"column {j + 1} of the task rows is zero: joint {j + 1} never moves "
                      f"{noun} in these directions, so the {_count(len(with_it), 'minor')} "
-                     "with it vanish identically")
+                     f"with it {'vanishes' if len(with_it) == 1 else 'vanish'} identically")
     rest = [k for k in zero if not set(columns) & set(problem.index_sets[k][1])]
     count = number_word(rows)
     others = (f"the other {count} joints can never move {noun} in all {count} "
@@ -527,11 +527,11 @@ def _verdict_notes(problem: RedundantProblem, outcome: SearchOutcome, verdict: R
     """The notes on whether the singular sets listed are all there are."""
     task = ", ".join(problem.task)
     if verdict.never and not outcome.singular:
-        why = ("; ".join(verdict.reasons[:3]) + ("; ..." if len(verdict.reasons) > 3 else "")
-               if verdict.covers else "some non-zero minor has no factor: it is a constant")
-        return [f"the task rows {task} never lose rank inside the joint limits: every set of "
-                f"factors that has a factor of each non-zero minor ("
-                f"{_count(verdict.covers, 'minimal set')}) has no common zero there ({why}); "
+        why = "; ".join(verdict.reasons[:3]) + ("; ..." if len(verdict.reasons) > 3 else "")
+        proof = (f"every set of factors that has a factor of each non-zero minor ("
+                 f"{_count(verdict.covers, 'minimal set')}) has no common zero there ({why})"
+                 if verdict.covers else "some non-zero minor is a constant (it has no factor)")
+        return [f"the task rows {task} never lose rank inside the joint limits: {proof}; "
                 "checked numerically: the smallest singular value the numeric search reached "
                 f"is {outcome.smallest:.2g}"
                 + ("" if problem.wide else "; the position rows alone can lose rank (for "
