@@ -19,8 +19,9 @@ from .model.dh import DHTable
 from .spatial import shift_reference_point, sign_normalised
 from .tolerances import PSEUDOINVERSE_CUTOFF, RELATIVE_RANK
 
-__all__ = ["checked_q", "singular_values", "smallest_singular_value", "condition_number",
-           "manipulability", "manipulability_gradient", "velocity_ellipsoid", "lost_motion"]
+__all__ = ["checked_q", "numerical_rank", "singular_values", "smallest_singular_value",
+           "condition_number", "manipulability", "manipulability_gradient", "velocity_ellipsoid",
+           "lost_motion"]
 
 
 def checked_q(robot: DHTable, q, argument: str = "q") -> np.ndarray:
@@ -55,6 +56,16 @@ def checked_q(robot: DHTable, q, argument: str = "q") -> np.ndarray:
         raise ValueError(f"{argument}{row} joint {joint + 1} ({robot.joint_names[joint]}) is "
                          f"{values[index]}: joint values must be finite (not NaN or inf)")
     return values
+
+
+def numerical_rank(sigma) -> int:
+    """The numerical rank of a matrix from its singular values ``sigma`` (largest first):
+    how many exceed :data:`dhkin.tolerances.RELATIVE_RANK` times the largest.
+
+    >>> numerical_rank(np.array([2.0, 1.0, 1e-12]))
+    2
+    """
+    return int(np.sum(sigma > RELATIVE_RANK * sigma[0]))
 
 
 def _jacobians(robot_or_jacobian, q=None, point="flange") -> np.ndarray:
@@ -154,7 +165,7 @@ def lost_motion(robot: DHTable, q, point="flange") -> dict:
     target = reference_position(robot, q, point)
     jac = shift_reference_point(jacobian(robot, q), target - forward_kinematics(robot, q)[:3, 3])
     u, sigma, vt = np.linalg.svd(jac)
-    rank = int(np.sum(sigma > RELATIVE_RANK * sigma[0]))
+    rank = numerical_rank(sigma)
     lost, null = sign_normalised(u[:, -1]), sign_normalised(vt[-1])
     return {"point": target, "jacobian": jac, "sigma": sigma, "rank": rank, "lost": lost,
             "null": null}

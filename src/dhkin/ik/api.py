@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..measures import numerical_rank
 from ..model.cache import per_table
 from ..robot import Robot
 from ..spatial import pose_deviation
-from ..tolerances import RELATIVE_RANK
 from .finish import MAX_SOLUTIONS
 from .flags import COUNT, is_singular
 from .numeric import numeric_solve
@@ -301,13 +301,13 @@ class ClosedForm:
 
 def _full_rank(robot: Robot, joint: int | None) -> bool:
     """Whether the free joints (all but ``joint``) move the flange in all six directions at
-    a generic configuration (rank 6, :data:`dhkin.tolerances.RELATIVE_RANK`)."""
+    a generic configuration (rank 6, :func:`dhkin.measures.numerical_rank`)."""
     q = LOCK_PROBE * np.arange(1.0, robot.n + 1.0)
     jac = robot.jacobian(q)
     if joint is not None:
         jac = np.delete(jac, joint - 1, axis=1)
     sigma = np.linalg.svd(jac, compute_uv=False)
-    return int(np.sum(sigma > RELATIVE_RANK * sigma[0])) == 6
+    return numerical_rank(sigma) == 6
 
 
 def closed_forms(robot: Robot) -> tuple[ClosedForm, ...]:

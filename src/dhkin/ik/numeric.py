@@ -23,9 +23,10 @@ import numpy as np
 from ..inverses import joint_rates
 from ..jacobian import compiled_jacobian
 from ..kinematics import compiled_fk
+from ..measures import numerical_rank
 from ..robot import Robot
 from ..spatial import pose_deviation, pose_error, wrap_to_pi
-from ..tolerances import IK_POSE, NUMERIC_IK, NUMERIC_SAME, RELATIVE_RANK
+from ..tolerances import IK_POSE, NUMERIC_IK, NUMERIC_SAME
 from .finish import shift_into_limits
 from .results import IKResult
 from .targets import check_poses
@@ -131,7 +132,7 @@ def _self_motion_note(robot: Robot) -> list[str]:
     of solutions (self-motion)."""
     sigma = np.linalg.svd(robot.jacobian(np.random.default_rng(0).uniform(-3, 3, robot.n)),
                           compute_uv=False)
-    rank = int(np.sum(sigma > RELATIVE_RANK * sigma[0]))
+    rank = numerical_rank(sigma)
     if rank >= robot.n:
         return []
     return [f"the solutions are not isolated: J has rank {rank} for {robot.n} joints, so they "
